@@ -1,0 +1,93 @@
+#pragma once
+// The interface between the core (mesh, assembly, solvers) and the physics in models/.
+// A Physics owns the cell layout and evaluates the local kernels; the core loops over faces and
+// cells, reconstructs gradients and differentiates. Every kernel exists once, as a template on the
+// scalar type: PhysicsT forwards the double (residual) and ADReal (Jacobian) entry points to it.
+#include "holdfast/AD.hpp"
+#include "holdfast/Geometry.hpp"
+#include "holdfast/Layout.hpp"
+#include <string>
+#include <vector>
+
+namespace holdfast {
+
+struct Monitor {
+  enum Reduction { Sum, Max, Min };
+  std::string name; // CSV column, with its unit, e.g. "water_volume_m3"
+  Reduction reduction;
+};
+
+struct StepContext {
+  double time = 0;     // [s]
+  double timeStep = 1; // current step size [s]
+};
+
+// Signatures shared by both scalar types; see MixtureFlow for what each one means.
+#define HOLDFAST_PHYSICS_KERNELS(S, SPEC)                                                                \
+  virtual void faceDifferences(const FaceGeom &, const S *UL, const S *UR, S *delta) const SPEC;        \
+  virtual void boundaryDifferences(const FaceGeom &, const CellGeom &, const S *UP, const StepContext &, \
+                                   S *delta) const SPEC;                                                 \
+  virtual void interiorFlux(const FaceGeom &, const CellGeom &, const CellGeom &, const S *UL,           \
+                            const S *UR, const S *QL, const S *QR, const StepContext &, S *F) const SPEC; \
+  virtual void boundaryFlux(const FaceGeom &, const CellGeom &, const S *UP, const S *QP,                \
+                            const StepContext &, S *F) const SPEC;                                       \
+  virtual void cellResidual(const CellGeom &, const S *U, const S *Udot, const S *Q, const StepContext &, \
+                            S *R) const SPEC;                                                            \
+  virtual void pinResidual(const CellGeom &, const S *U, const StepContext &, S *R) const SPEC;
+
+class Physics {
+public:
+  virtual ~Physics() = default;
+  virtual const Layout &layout() const = 0;
+  // Quantities whose cell gradients are reconstructed (least squares over face differences).
+  virtual int numGradients() const = 0;
+  // Does boundary region `region` take part in the reconstruction of quantity q?
+  virtual bool boundaryInGradient(int q, int region) const = 0;
+  // Component whose equation is replaced by a gauge condition in one cell (-1: none).
+  virtual int pinnedComponent() const { return -1; }
+  // Initial state of a cell.
+  virtual void initialState(const CellGeom &cell, double *U) const = 0;
+  // Exact solution at x, t when the scene has one (verification); false otherwise.
+  virtual bool exactSolution(const double *, double, double *) const { return false; }
+  // Scalars monitored every step (CSV columns): a value per cell, reduced over the mesh.
+  virtual std::vector<Monitor> monitors() const { return {}; }
+  virtual void cellMonitors(const CellGeom &, const double *, double *) const {}
+
+  HOLDFAST_PHYSICS_KERNELS(double, = 0)
+  HOLDFAST_PHYSICS_KERNELS(ADReal, = 0)
+};
+
+// CRTP adapter: Derived implements each kernel once as `template <class S> void name(...)`.
+template <class Derived> class PhysicsT : public Physics {
+  const Derived &self() const { return static_cast<const Derived &>(*this); }
+
+public:
+#define HOLDFAST_FORWARD(S)                                                                              \
+  void faceDifferences(const FaceGeom &f, const S *UL, const S *UR, S *delta) const override {          \
+    self().template faceDifferencesT<S>(f, UL, UR, delta);                                               \
+  }                                                                                                      \
+  void boundaryDifferences(const FaceGeom &f, const CellGeom &c, const S *UP, const StepContext &ctx,    \
+                           S *delta) const override {                                                    \
+    self().template boundaryDifferencesT<S>(f, c, UP, ctx, delta);                                       \
+  }                                                                                                      \
+  void interiorFlux(const FaceGeom &f, const CellGeom &cl, const CellGeom &cr, const S *UL, const S *UR, \
+                    const S *QL, const S *QR, const StepContext &ctx, S *F) const override {             \
+    self().template interiorFluxT<S>(f, cl, cr, UL, UR, QL, QR, ctx, F);                                 \
+  }                                                                                                      \
+  void boundaryFlux(const FaceGeom &f, const CellGeom &c, const S *UP, const S *QP, const StepContext &ctx, \
+                    S *F) const override {                                                               \
+    self().template boundaryFluxT<S>(f, c, UP, QP, ctx, F);                                              \
+  }                                                                                                      \
+  void cellResidual(const CellGeom &c, const S *U, const S *Udot, const S *Q, const StepContext &ctx,    \
+                    S *R) const override {                                                               \
+    self().template cellResidualT<S>(c, U, Udot, Q, ctx, R);                                             \
+  }                                                                                                      \
+  void pinResidual(const CellGeom &c, const S *U, const StepContext &ctx, S *R) const override {         \
+    self().template pinResidualT<S>(c, U, ctx, R);                                                       \
+  }
+  HOLDFAST_FORWARD(double)
+  HOLDFAST_FORWARD(ADReal)
+#undef HOLDFAST_FORWARD
+};
+
+} // namespace holdfast

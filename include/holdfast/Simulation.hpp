@@ -1,0 +1,67 @@
+#pragma once
+// A run of one scene: mesh, physics, layout, assembly, the time stepper, monitors and output.
+#include "holdfast/Assembler.hpp"
+#include "holdfast/Mesh.hpp"
+#include "holdfast/Physics.hpp"
+#include <memory>
+#include <petscts.h>
+#include <string>
+#include <vector>
+
+namespace holdfast {
+
+struct RunOptions {
+  double timeEnd = 1.0;       // [s]
+  double timeStep = 1e-3;     // initial step [s]
+  double timeStepMax = 0;     // [s], 0: no limit
+  double cflMax = 0;          // Courant cap of the adaptive step, 0: fixed step
+  PetscInt maxSteps = 1000000;
+  double outputInterval = 0;  // simulated time between snapshots [s], 0: first and last only
+  std::string outputDir = "out/run";
+  bool quiet = false;
+};
+
+class Simulation {
+public:
+  ~Simulation();
+  PetscErrorCode setUp(MPI_Comm comm);
+  PetscErrorCode run();
+
+  // For tests and tools.
+  Mesh &mesh() { return mesh_; }
+  Physics &physics() { return *physics_; }
+  Assembler &assembler() { return *assembler_; }
+  TS ts() const { return ts_; }
+  Vec solution() const { return U_; }
+  const RunOptions &options() const { return opt_; }
+  // L2 errors against the exact solution per field (pressure with its mean removed when gauged).
+  PetscErrorCode errors(double time, std::vector<double> *err);
+  // Global reductions of the physics' monitors.
+  PetscErrorCode monitorValues(Vec U, std::vector<double> *values);
+  PetscErrorCode evaluateResidual(double time, double dt, Vec U, Vec Udot, Vec F);
+
+  static PetscErrorCode IFunction(TS, PetscReal, Vec, Vec, Vec, void *);
+  static PetscErrorCode IJacobian(TS, PetscReal, Vec, Vec, PetscReal, Mat, Mat, void *);
+
+private:
+  PetscErrorCode setUpSection();
+  PetscErrorCode setUpSolver();
+  PetscErrorCode writeSnapshot(double time);
+  static PetscErrorCode Monitor(TS, PetscInt, PetscReal, Vec, void *);
+  static PetscErrorCode PostStep(TS);
+
+  MPI_Comm comm_ = MPI_COMM_NULL;
+  RunOptions opt_;
+  Mesh mesh_;
+  std::unique_ptr<Physics> physics_;
+  std::unique_ptr<Assembler> assembler_;
+  TS ts_ = nullptr;
+  Vec U_ = nullptr;
+  Mat J_ = nullptr;
+  FILE *csv_ = nullptr;
+  int snapshot_ = 0;
+  double nextOutput_ = 0, wallStart_ = 0, lastWall_ = 0;
+  PetscInt lastNewton_ = 0, lastKrylov_ = 0, rejected_ = 0;
+};
+
+} // namespace holdfast

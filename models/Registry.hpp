@@ -1,0 +1,12 @@
+#pragma once
+// Physics by name (-holdfast_physics). A scene models no more than it needs: each entry allocates
+// only the fields its equations use.
+#include "holdfast/Mesh.hpp"
+#include "holdfast/Physics.hpp"
+#include <memory>
+
+namespace holdfast {
+
+PetscErrorCode CreatePhysics(MPI_Comm comm, const Mesh &mesh, std::unique_ptr<Physics> *physics);
+
+} // namespace holdfast

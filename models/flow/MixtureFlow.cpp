@@ -1,0 +1,181 @@
+#include "models/flow/MixtureFlow.hpp"
+#include <cmath>
+#include <cstdio>
+#include <petscsys.h>
+
+namespace holdfast {
+
+PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, bool freeSurface,
+                                   std::unique_ptr<Physics> *physics) {
+  const int dim = mesh.dim;
+  const std::vector<std::string> &regions = mesh.regions;
+  auto m = std::make_unique<MixtureFlow>();
+  m->floor_ = mesh.lower[dim - 1];
+  m->dim_ = dim;
+  m->layout_.dim = dim;
+  m->layout_.add("velocity", dim);
+  m->ip_ = m->layout_.add("pressure", 1);
+  if (freeSurface) m->ic_ = m->layout_.add("water", 1);
+  MixtureProperties &mix = m->mix_;
+  mix.twoPhase = freeSurface;
+  m->gravity_[dim - 1] = freeSurface ? -9.81 : 0.0;
+
+  PetscInt convection = (PetscInt)m->convection_.kind, fraction = (PetscInt)m->fraction_.scheme, mms = 0;
+  PetscInt ng = dim;
+  PetscBool pinSet = PETSC_FALSE, pin = PETSC_FALSE, rcTransient = PETSC_TRUE, hydro = PETSC_TRUE;
+  const char *mmsNames[] = {"none", "steady", "unsteady"};
+  PetscInt nbox = 2 * dim, nvel = dim;
+  PetscOptionsBegin(comm, NULL, "Incompressible (mixture) flow", "holdfast");
+  PetscCall(PetscOptionsReal("-flow_density", "Density of the single fluid [kg/m^3]", NULL, mix.density,
+                             &mix.density, NULL));
+  PetscCall(PetscOptionsReal("-flow_viscosity", "Dynamic viscosity of the single fluid [Pa s]", NULL,
+                             mix.viscosity, &mix.viscosity, NULL));
+  PetscCall(PetscOptionsRealArray("-flow_gravity", "Gravity vector [m/s^2]", NULL, m->gravity_, &ng, NULL));
+  PetscCall(PetscOptionsEList("-flow_convection", "Momentum convection scheme", NULL, kConvectionNames, 4,
+                              kConvectionNames[convection], &convection, NULL));
+  PetscCall(PetscOptionsReal("-flow_blending", "CDS weight of the blended convection scheme [-]", NULL,
+                             m->convection_.blending, &m->convection_.blending, NULL));
+  PetscCall(PetscOptionsBool("-flow_rhiechow_transient",
+                             "Include rho/dt in the Rhie-Chow momentum coefficient (thesis: yes)", NULL,
+                             rcTransient, &rcTransient, NULL));
+  PetscCall(PetscOptionsBool("-flow_pressure_pin",
+                             "Fix the pressure gauge in one cell (default: when no boundary fixes pressure)",
+                             NULL, pin, &pin, &pinSet));
+  PetscCall(PetscOptionsEList("-mms", "Manufactured solution (verification)", NULL, mmsNames, 3, mmsNames[0],
+                              &mms, NULL));
+  PetscCall(PetscOptionsReal("-mms_viscosity", "Base viscosity mu0 of the manufactured solution [Pa s]", NULL,
+                             m->mms_.viscosity, &m->mms_.viscosity, NULL));
+  PetscCall(PetscOptionsRealArray("-ic_velocity", "Initial velocity [m/s]", NULL, m->icVelocity_, &nvel, NULL));
+  PetscCall(PetscOptionsBool("-ic_hydrostatic", "Start from the hydrostatic pressure of the initial fluid", NULL,
+                             hydro, &hydro, NULL));
+  if (freeSurface) {
+    PetscCall(PetscOptionsReal("-vof_density_water", "Density of water [kg/m^3]", NULL, mix.densityWater,
+                               &mix.densityWater, NULL));
+    PetscCall(PetscOptionsReal("-vof_density_air", "Density of air [kg/m^3]", NULL, mix.densityAir,
+                               &mix.densityAir, NULL));
+    PetscCall(PetscOptionsReal("-vof_viscosity_water", "Viscosity of water [Pa s]", NULL, mix.viscosityWater,
+                               &mix.viscosityWater, NULL));
+    PetscCall(PetscOptionsReal("-vof_viscosity_air", "Viscosity of air [Pa s]", NULL, mix.viscosityAir,
+                               &mix.viscosityAir, NULL));
+    PetscCall(PetscOptionsEList("-vof_scheme", "Face value of the water fraction", NULL, kFractionSchemeNames, 3,
+                                kFractionSchemeNames[fraction], &fraction, NULL));
+    PetscCall(PetscOptionsReal("-vof_hric_angle_exponent", "HRIC angle-blend exponent C_theta [-]", NULL,
+                               m->fraction_.angleExponent, &m->fraction_.angleExponent, NULL));
+    PetscCall(PetscOptionsRealArray("-ic_water_box",
+                                    "Initial water region xmin,xmax,ymin,ymax[,zmin,zmax] [m]", NULL,
+                                    m->icWaterBox_, &nbox, NULL));
+  }
+  PetscOptionsEnd();
+
+  PetscCheck(mix.density > 0 && mix.densityWater > 0 && mix.densityAir > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "Densities must be positive [kg/m^3]");
+  PetscCheck(mix.viscosity > 0 && mix.viscosityWater > 0 && mix.viscosityAir > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "Viscosities must be positive [Pa s]");
+  PetscCheck(m->convection_.blending >= 0 && m->convection_.blending <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-flow_blending must lie in [0, 1], got %g", m->convection_.blending);
+  PetscCheck(m->fraction_.angleExponent >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-vof_hric_angle_exponent must be >= 0");
+  PetscCheck(!freeSurface || nbox == 0 || nbox == 2 * dim, comm, PETSC_ERR_ARG_SIZ,
+             "-ic_water_box needs %d numbers (min,max per direction), got %" PetscInt_FMT, 2 * dim, nbox);
+  m->convection_.kind = (ConvectionKind)convection;
+  m->fraction_.scheme = (FractionScheme)fraction;
+  m->rhieChow_.transient = rcTransient;
+  m->icHydrostatic_ = hydro;
+  m->icPressureTop_ = freeSurface ? m->icWaterBox_[2 * dim - 1] : 0.0;
+  if (mms) {
+    m->mms_.active = true;
+    m->mms_.unsteady = mms == 2;
+    m->mms_.density = mix.density;
+    PetscCheck(!freeSurface, comm, PETSC_ERR_ARG_INCOMP, "-mms needs -holdfast_physics navier-stokes");
+    PetscCheck(m->mms_.viscosity > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-mms_viscosity must be positive");
+  }
+
+  // Boundary conditions, one set of options per mesh region.
+  bool anyPressure = false;
+  for (const std::string &r : regions) {
+    BoundaryCondition bc;
+    bc.region = r;
+    PetscInt kind = (PetscInt)BoundaryKind::Wall, nv = dim;
+    PetscBool exact = m->mms_.active ? PETSC_TRUE : PETSC_FALSE;
+    char opt[4][256];
+    std::snprintf(opt[0], sizeof opt[0], "-bc_%s_type", r.c_str());
+    std::snprintf(opt[1], sizeof opt[1], "-bc_%s_velocity", r.c_str());
+    std::snprintf(opt[2], sizeof opt[2], "-bc_%s_pressure", r.c_str());
+    std::snprintf(opt[3], sizeof opt[3], "-bc_%s_water", r.c_str());
+    PetscOptionsBegin(comm, NULL, "Boundary conditions", "holdfast");
+    PetscCall(PetscOptionsEList(opt[0], "Boundary condition of this region", NULL, kBoundaryKindNames, 5,
+                                kBoundaryKindNames[kind], &kind, NULL));
+    PetscCall(PetscOptionsRealArray(opt[1], "Wall or inlet velocity [m/s]", NULL, bc.velocity, &nv, NULL));
+    PetscCall(PetscOptionsReal(opt[2], "Outlet pressure [Pa]", NULL, bc.pressure, &bc.pressure, NULL));
+    PetscCall(PetscOptionsReal(opt[3], "Water fraction of inflow [-]", NULL, bc.water, &bc.water, NULL));
+    PetscOptionsEnd();
+    bc.kind = (BoundaryKind)kind;
+    bc.exactVelocity = exact && (bc.kind == BoundaryKind::Wall || bc.kind == BoundaryKind::Inlet);
+    PetscCheck(bc.water >= 0 && bc.water <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "%s must lie in [0, 1]", opt[3]);
+    anyPressure = anyPressure || bc.fixesPressure();
+    m->bcs_.push_back(bc);
+  }
+  m->pinPressure_ = pinSet ? (bool)pin : !anyPressure;
+  *physics = std::move(m);
+  return 0;
+}
+
+void MixtureFlow::initialState(const CellGeom &cell, double *U) const {
+  const int nc = layout_.components;
+  for (int k = 0; k < nc; ++k) U[k] = 0.0;
+  if (mms_.active) {
+    mms_.exact(cell.x, 0.0, dim_, U, &U[ip_]);
+    return;
+  }
+  for (int k = 0; k < dim_; ++k) U[k] = icVelocity_[k];
+  double c = 0;
+  if (ic_ >= 0) {
+    bool inside = true;
+    for (int k = 0; k < dim_; ++k)
+      inside = inside && cell.x[k] >= icWaterBox_[2 * k] && cell.x[k] <= icWaterBox_[2 * k + 1];
+    c = inside ? 1.0 : 0.0;
+    U[ic_] = c;
+  }
+  if (icHydrostatic_) {
+    // Hydrostatic pressure of the initial column, zero at its top (air weight neglected).
+    const double h = icPressureTop_ - cell.x[dim_ - 1];
+    U[ip_] = ic_ >= 0 && h > 0 && c > 0 ? mix_.densityWater * (-gravity_[dim_ - 1]) * h : 0.0;
+  }
+}
+
+bool MixtureFlow::exactSolution(const double *x, double t, double *U) const {
+  if (!mms_.active) return false;
+  mms_.exact(x, t, dim_, U, &U[ip_]);
+  return true;
+}
+
+std::vector<Monitor> MixtureFlow::monitors() const {
+  std::vector<Monitor> m = {{"kinetic_energy_J", Monitor::Sum}, {"max_speed_m_s", Monitor::Max}};
+  if (ic_ >= 0) {
+    m.push_back({"water_volume_m3", Monitor::Sum});
+    m.push_back({"air_volume_m3", Monitor::Sum});
+    m.push_back({"min_water", Monitor::Min});
+    m.push_back({"max_water", Monitor::Max});
+    m.push_back({"front_m", Monitor::Max});
+  }
+  return m;
+}
+
+void MixtureFlow::cellMonitors(const CellGeom &cell, const double *U, double *v) const {
+  double u2 = 0;
+  for (int k = 0; k < dim_; ++k) u2 += U[k] * U[k];
+  const double c = ic_ >= 0 ? U[ic_] : 0.0;
+  v[0] = 0.5 * mix_.rho(c) * u2 * cell.volume;
+  v[1] = std::sqrt(u2);
+  if (ic_ >= 0) {
+    v[2] = c * cell.volume;
+    v[3] = (1 - c) * cell.volume;
+    v[4] = c;
+    v[5] = c;
+    // Surge front: farthest cell of the floor layer holding mostly water.
+    const double h = std::pow(cell.volume, 1.0 / dim_);
+    v[6] = (c >= 0.5 && cell.x[dim_ - 1] - floor_ < 0.75 * h) ? cell.x[0] : -1e300;
+  }
+}
+
+} // namespace holdfast

@@ -1,0 +1,93 @@
+#pragma once
+// Incompressible Navier-Stokes for one fluid or a water/air mixture with a transported water
+// fraction (thesis ch. 2 without the porous terms). Unknowns per cell: velocity (dim), pressure,
+// and with a free surface the water fraction.
+//
+// Well-balanced gravity: pressure and gravity enter every equation only through the balanced face
+// difference  delta_f = p_R - p_L - rho_f g.(x_R - x_L)  (rho_f the linear face density). The cell
+// force (grad p - rho g) is its least-squares reconstruction and the Rhie-Chow flux damps its
+// face-compact minus interpolated part. A fluid at rest in hydrostatic balance makes every delta_f
+// zero, hence every residual exactly zero, whatever the density jump.
+#include "holdfast/Mesh.hpp"
+#include "holdfast/Physics.hpp"
+#include "models/flow/BoundaryCondition.hpp"
+#include "models/flow/ConvectionScheme.hpp"
+#include "models/flow/ManufacturedSolution.hpp"
+#include "models/flow/MixtureProperties.hpp"
+#include "models/flow/RhieChowFlux.hpp"
+#include "models/vof/HricFaceValue.hpp"
+#include <memory>
+#include <petscsys.h>
+
+namespace holdfast {
+
+class MixtureFlow : public PhysicsT<MixtureFlow> {
+public:
+  // Reads the -flow_*, -vof_*, -mms_*, -ic_* and -bc_<region>_* options.
+  static PetscErrorCode create(MPI_Comm comm, const Mesh &mesh, bool freeSurface, std::unique_ptr<Physics> *physics);
+
+  const Layout &layout() const override { return layout_; }
+  int numGradients() const override { return layout_.components + 1; }
+  bool boundaryInGradient(int q, int region) const override {
+    return q < layout_.components || bcs_[region].fixesPressure();
+  }
+  int pinnedComponent() const override { return pinPressure_ ? ip_ : -1; }
+  const ManufacturedSolution &manufactured() const { return mms_; }
+  int pressureIndex() const { return ip_; }
+  int waterIndex() const { return ic_; }
+  const MixtureProperties &mixture() const { return mix_; }
+  const double *gravity() const { return gravity_; }
+  // Initial state of a cell from the -ic_* options (or the manufactured solution at t = 0).
+  void initialState(const CellGeom &cell, double *U) const override;
+  bool exactSolution(const double *x, double t, double *U) const override;
+  std::vector<Monitor> monitors() const override;
+  void cellMonitors(const CellGeom &cell, const double *U, double *values) const override;
+
+  template <class S> void faceDifferencesT(const FaceGeom &f, const S *UL, const S *UR, S *delta) const;
+  template <class S>
+  void boundaryDifferencesT(const FaceGeom &f, const CellGeom &c, const S *UP, const StepContext &ctx,
+                            S *delta) const;
+  template <class S>
+  void interiorFluxT(const FaceGeom &f, const CellGeom &cl, const CellGeom &cr, const S *UL, const S *UR,
+                     const S *QL, const S *QR, const StepContext &ctx, S *F) const;
+  template <class S>
+  void boundaryFluxT(const FaceGeom &f, const CellGeom &c, const S *UP, const S *QP, const StepContext &ctx,
+                     S *F) const;
+  template <class S>
+  void cellResidualT(const CellGeom &c, const S *U, const S *Udot, const S *Q, const StepContext &ctx,
+                     S *R) const;
+  template <class S> void pinResidualT(const CellGeom &c, const S *U, const StepContext &ctx, S *R) const;
+
+private:
+  template <class S> S water(const S *U) const { return ic_ >= 0 ? U[ic_] : S(0.0); }
+  template <class S> S viscosityAt(const double *x, const S &c) const {
+    return mms_.active ? S(mms_.viscosityAt(x)) : mix_.mu(c);
+  }
+  double gravityDot(const double *d) const {
+    double s = 0;
+    for (int k = 0; k < dim_; ++k) s += gravity_[k] * d[k];
+    return s;
+  }
+  template <class S> void boundaryState(const FaceGeom &f, const S *UP, const StepContext &ctx, S *UB) const;
+
+  Layout layout_;
+  int dim_ = 2, ip_ = 2, ic_ = -1;
+  MixtureProperties mix_;
+  ConvectionScheme convection_;
+  HricFaceValue fraction_;
+  RhieChowFlux rhieChow_;
+  ManufacturedSolution mms_;
+  double gravity_[3] = {0, 0, 0};
+  bool pinPressure_ = false;
+  std::vector<BoundaryCondition> bcs_;
+  // initial condition
+  double icVelocity_[3] = {0, 0, 0};
+  double icWaterBox_[6] = {0, 0, 0, 0, 0, 0};
+  bool icHydrostatic_ = true;
+  double icPressureTop_ = 0; // height at which the initial hydrostatic pressure is zero [m]
+  double floor_ = 0;         // lowest coordinate along gravity, for the surge-front monitor [m]
+};
+
+} // namespace holdfast
+
+#include "models/flow/MixtureFlowKernels.hpp"

@@ -1,0 +1,174 @@
+#pragma once
+// Kernel bodies of MixtureFlow, included from MixtureFlow.hpp. Each is written once for both
+// scalar types. Q holds cell gradients: Q[q*dim + k] = d(quantity q)/dx_k, where quantities
+// 0..components-1 are the unknowns and quantity `components` is the balanced force grad p - rho g.
+
+namespace holdfast {
+
+template <class S>
+void MixtureFlow::faceDifferencesT(const FaceGeom &f, const S *UL, const S *UR, S *delta) const {
+  const int nc = layout_.components;
+  for (int k = 0; k < nc; ++k) delta[k] = UR[k] - UL[k];
+  const S rhoF = (1.0 - f.lambda) * mix_.rho(water(UL)) + f.lambda * mix_.rho(water(UR));
+  delta[nc] = UR[ip_] - UL[ip_] - rhoF * gravityDot(f.d);
+}
+
+template <class S>
+void MixtureFlow::boundaryState(const FaceGeom &f, const S *UP, const StepContext &ctx, S *UB) const {
+  const BoundaryCondition &bc = bcs_[f.region];
+  const int nc = layout_.components;
+  for (int k = 0; k < nc; ++k) UB[k] = UP[k];
+  S un = 0.0;
+  for (int k = 0; k < dim_; ++k) un += UP[k] * f.n[k];
+  switch (bc.kind) {
+  case BoundaryKind::Wall:
+  case BoundaryKind::Inlet:
+    if (bc.exactVelocity) {
+      double u[3], p;
+      mms_.exact(f.x, ctx.time, dim_, u, &p);
+      for (int k = 0; k < dim_; ++k) UB[k] = u[k];
+    } else
+      for (int k = 0; k < dim_; ++k) UB[k] = bc.velocity[k];
+    break;
+  case BoundaryKind::Slip:
+  case BoundaryKind::Symmetry:
+    for (int k = 0; k < dim_; ++k) UB[k] = UP[k] - un * f.n[k];
+    break;
+  case BoundaryKind::Outlet:
+    break;
+  }
+  // Pressure: prescribed at outlets, hydrostatically extrapolated elsewhere.
+  if (bc.fixesPressure()) UB[ip_] = S(bc.pressure);
+  else UB[ip_] = UP[ip_] + mix_.rho(water(UP)) * gravityDot(f.d);
+  // Water fraction: prescribed where fluid enters, zero gradient elsewhere.
+  if (ic_ >= 0) {
+    if (bc.kind == BoundaryKind::Inlet || (bc.kind == BoundaryKind::Outlet && value(un) < 0))
+      UB[ic_] = S(bc.water);
+  }
+}
+
+template <class S>
+void MixtureFlow::boundaryDifferencesT(const FaceGeom &f, const CellGeom &, const S *UP, const StepContext &ctx,
+                                       S *delta) const {
+  const int nc = layout_.components;
+  S UB[8];
+  boundaryState(f, UP, ctx, UB);
+  for (int k = 0; k < nc; ++k) delta[k] = UB[k] - UP[k];
+  delta[nc] = UB[ip_] - UP[ip_] - mix_.rho(water(UP)) * gravityDot(f.d);
+}
+
+template <class S>
+void MixtureFlow::interiorFluxT(const FaceGeom &f, const CellGeom &cl, const CellGeom &cr, const S *UL,
+                                const S *UR, const S *QL, const S *QR, const StepContext &ctx, S *F) const {
+  const int nc = layout_.components, dim = dim_;
+  const double lam = f.lambda, *n = f.n, *d = f.d, dist = f.dist;
+  double dhat[3], dn = 0;
+  for (int k = 0; k < dim; ++k) {
+    dhat[k] = d[k] / dist;
+    dn += dhat[k] * n[k];
+  }
+  const S cL = water(UL), cR = water(UR);
+  const S rhoL = mix_.rho(cL), rhoR = mix_.rho(cR);
+  // Continuity: Rhie-Chow volume flux.
+  const S DL = rhieChow_.coefficient(cl, UL, dim, rhoL, viscosityAt(cl.x, cL), ctx.timeStep);
+  const S DR = rhieChow_.coefficient(cr, UR, dim, rhoR, viscosityAt(cr.x, cR), ctx.timeStep);
+  const S rhoF = (1.0 - lam) * rhoL + lam * rhoR;
+  const S delta = UR[ip_] - UL[ip_] - rhoF * gravityDot(d);
+  S un = 0.0, Bd = 0.0;
+  for (int k = 0; k < dim; ++k) {
+    un += ((1.0 - lam) * UL[k] + lam * UR[k]) * n[k];
+    Bd += ((1.0 - lam) * QL[nc * dim + k] + lam * QR[nc * dim + k]) * dhat[k];
+  }
+  const S Fv = rhieChow_.flux(f.area, un, S((1.0 - lam) * DL + lam * DR), delta, Bd, dist);
+  const bool fromLeft = value(Fv) >= 0;
+  F[ip_] = Fv;
+  // Phase fraction: compressive face value; the same value sets the face density of the momentum
+  // mass flux so that mass and momentum are transported consistently.
+  S rhoConv = rhoF;
+  if (ic_ >= 0) {
+    const S *gradD = fromLeft ? &QL[ic_ * dim] : &QR[ic_ * dim];
+    double dDA[3];
+    for (int k = 0; k < dim; ++k) dDA[k] = fromLeft ? d[k] : -d[k];
+    const double volD = fromLeft ? cl.volume : cr.volume;
+    const S courant = (fromLeft ? Fv : S(-Fv)) * (ctx.timeStep / volD);
+    const S cf = fraction_.faceValue(fromLeft ? cL : cR, fromLeft ? cR : cL, gradD, dDA, dim,
+                                     fromLeft ? lam : 1.0 - lam, courant);
+    F[ic_] = cf * Fv;
+    rhoConv = mix_.rho(cf);
+  }
+  const S mdot = rhoConv * Fv;
+  // Momentum: convection and viscous stress mu (grad u + grad u^T).n with non-orthogonal correction.
+  const S muF = viscosityAt(f.x, S((1.0 - lam) * cL + lam * cR));
+  for (int i = 0; i < dim; ++i) {
+    const S ui = convection_.faceValue(UL[i], UR[i], &QL[i * dim], &QR[i * dim], d, dim, lam, fromLeft);
+    S normalGrad = (UR[i] - UL[i]) / (dist * dn), transposed = 0.0;
+    for (int k = 0; k < dim; ++k) {
+      const S gik = (1.0 - lam) * QL[i * dim + k] + lam * QR[i * dim + k];
+      const S gki = (1.0 - lam) * QL[k * dim + i] + lam * QR[k * dim + i];
+      normalGrad += (n[k] - dhat[k] / dn) * gik;
+      transposed += gki * n[k];
+    }
+    F[i] = mdot * ui - f.area * muF * (normalGrad + transposed);
+  }
+}
+
+template <class S>
+void MixtureFlow::boundaryFluxT(const FaceGeom &f, const CellGeom &c, const S *UP, const S *QP,
+                                const StepContext &ctx, S *F) const {
+  const int nc = layout_.components, dim = dim_;
+  const BoundaryCondition &bc = bcs_[f.region];
+  S UB[8];
+  boundaryState(f, UP, ctx, UB);
+  const double *n = f.n, *d = f.d, dist = f.dist;
+  double dperp = 0;
+  for (int k = 0; k < dim; ++k) dperp += d[k] * n[k];
+  const S cP = water(UP), rhoP = mix_.rho(cP);
+  S Fv = 0.0;
+  if (bc.kind == BoundaryKind::Inlet) {
+    for (int k = 0; k < dim; ++k) Fv += UB[k] * n[k] * f.area;
+  } else if (bc.kind == BoundaryKind::Outlet) {
+    const S D = rhieChow_.coefficient(c, UP, dim, rhoP, viscosityAt(c.x, cP), ctx.timeStep);
+    const S delta = UB[ip_] - UP[ip_] - rhoP * gravityDot(d);
+    S un = 0.0, Bd = 0.0;
+    for (int k = 0; k < dim; ++k) {
+      un += UP[k] * n[k];
+      Bd += QP[nc * dim + k] * d[k] / dist;
+    }
+    Fv = rhieChow_.flux(f.area, un, D, delta, Bd, dist);
+  }
+  F[ip_] = Fv;
+  const bool outflow = value(Fv) >= 0;
+  S rhoConv = rhoP;
+  if (ic_ >= 0) {
+    const S cf = outflow ? cP : UB[ic_];
+    F[ic_] = cf * Fv;
+    rhoConv = mix_.rho(cf);
+  }
+  const S mu = viscosityAt(f.x, cP);
+  for (int i = 0; i < dim; ++i)
+    F[i] = rhoConv * Fv * (outflow ? UP[i] : UB[i]) - f.area * mu * (UB[i] - UP[i]) / dperp;
+}
+
+template <class S>
+void MixtureFlow::cellResidualT(const CellGeom &c, const S *U, const S *Udot, const S *Q,
+                                const StepContext &ctx, S *R) const {
+  const int nc = layout_.components;
+  const S cw = water(U), rho = mix_.rho(cw);
+  const S cdot = ic_ >= 0 ? Udot[ic_] : S(0.0);
+  double source[3] = {0, 0, 0};
+  if (mms_.active) mms_.momentumSource(c.x, ctx.time, dim_, source);
+  // d(rho u)/dt = rho du/dt + u rho'(c) dc/dt; pressure and gravity through the balanced force.
+  for (int i = 0; i < dim_; ++i)
+    R[i] = c.volume * (rho * Udot[i] + U[i] * mix_.drhodc() * cdot + Q[nc * dim_ + i] - source[i]);
+  R[ip_] = 0.0;
+  if (ic_ >= 0) R[ic_] = c.volume * Udot[ic_];
+}
+
+template <class S>
+void MixtureFlow::pinResidualT(const CellGeom &c, const S *U, const StepContext &ctx, S *R) const {
+  // Scaled like a continuity row, D sum(A/|d|) with D ~ dt/rho.
+  const double rhoRef = mix_.twoPhase ? mix_.densityWater : mix_.density;
+  R[ip_] = U[ip_] * (c.sumAreaOverDist * ctx.timeStep / rhoRef);
+}
+
+} // namespace holdfast

@@ -1,0 +1,329 @@
+#include "holdfast/Simulation.hpp"
+#include "holdfast/Output.hpp"
+#include "holdfast/SolverDefaults.hpp"
+#include "models/Registry.hpp"
+#include <cmath>
+#include <sys/stat.h>
+
+namespace holdfast {
+
+Simulation::~Simulation() {
+  if (csv_) fclose(csv_);
+  TSDestroy(&ts_);
+  VecDestroy(&U_);
+  MatDestroy(&J_);
+}
+
+PetscErrorCode Simulation::setUp(MPI_Comm comm) {
+  comm_ = comm;
+  char dir[PETSC_MAX_PATH_LEN];
+  std::snprintf(dir, sizeof dir, "%s", opt_.outputDir.c_str());
+  PetscBool quiet = PETSC_FALSE;
+  PetscOptionsBegin(comm, NULL, "Run control", "holdfast");
+  PetscCall(PetscOptionsReal("-holdfast_time_end", "End time [s]", NULL, opt_.timeEnd, &opt_.timeEnd, NULL));
+  PetscCall(PetscOptionsReal("-holdfast_dt", "Initial time step [s]", NULL, opt_.timeStep, &opt_.timeStep, NULL));
+  PetscCall(PetscOptionsReal("-holdfast_dt_max", "Largest time step, 0 for none [s]", NULL, opt_.timeStepMax,
+                             &opt_.timeStepMax, NULL));
+  PetscCall(PetscOptionsReal("-holdfast_cfl_max", "Courant number the adaptive step aims at, 0 for a fixed step [-]",
+                             NULL, opt_.cflMax, &opt_.cflMax, NULL));
+  PetscCall(PetscOptionsInt("-holdfast_steps_max", "Largest number of time steps", NULL, opt_.maxSteps,
+                            &opt_.maxSteps, NULL));
+  PetscCall(PetscOptionsReal("-holdfast_output_interval",
+                             "Simulated time between HDF5/CSV snapshots, 0 for first and last only [s]", NULL,
+                             opt_.outputInterval, &opt_.outputInterval, NULL));
+  PetscCall(PetscOptionsString("-holdfast_output", "Output directory", NULL, dir, dir, sizeof dir, NULL));
+  PetscCall(PetscOptionsBool("-holdfast_quiet", "No progress line per step", NULL, quiet, &quiet, NULL));
+  PetscOptionsEnd();
+  opt_.outputDir = dir;
+  opt_.quiet = quiet;
+  PetscCheck(opt_.timeEnd > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-holdfast_time_end must be positive [s]");
+  PetscCheck(opt_.timeStep > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-holdfast_dt must be positive [s]");
+  PetscCheck(opt_.cflMax >= 0 && opt_.timeStepMax >= 0 && opt_.outputInterval >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-holdfast_cfl_max, -holdfast_dt_max and -holdfast_output_interval must not be negative");
+
+  PetscCall(CreateMesh(comm, &mesh_));
+  PetscCall(CreatePhysics(comm, mesh_, &physics_));
+  PetscCall(setUpSection());
+  assembler_ = std::make_unique<Assembler>(mesh_, *physics_);
+  PetscCall(assembler_->setUp());
+  PetscCall(assembler_->createMatrix(&J_));
+
+  PetscCall(DMCreateGlobalVector(mesh_.dm, &U_));
+  PetscCall(PetscObjectSetName((PetscObject)U_, "state"));
+  PetscScalar *u;
+  PetscCall(VecGetArray(U_, &u));
+  for (PetscInt c = 0; c < mesh_.numCells; ++c)
+    if (assembler_->ownedIndex(c) >= 0) physics_->initialState(mesh_.cells[c], &u[assembler_->ownedIndex(c)]);
+  PetscCall(VecRestoreArray(U_, &u));
+  PetscCall(setUpSolver());
+  return 0;
+}
+
+PetscErrorCode Simulation::setUpSection() {
+  const Layout &L = physics_->layout();
+  PetscSection s;
+  PetscCall(PetscSectionCreate(comm_, &s));
+  PetscCall(PetscSectionSetNumFields(s, (PetscInt)L.fields.size()));
+  for (size_t f = 0; f < L.fields.size(); ++f) {
+    PetscCall(PetscSectionSetFieldName(s, (PetscInt)f, L.fields[f].name.c_str()));
+    PetscCall(PetscSectionSetFieldComponents(s, (PetscInt)f, L.fields[f].components));
+  }
+  PetscInt pStart, pEnd;
+  PetscCall(DMPlexGetChart(mesh_.dm, &pStart, &pEnd));
+  PetscCall(PetscSectionSetChart(s, pStart, pEnd));
+  for (PetscInt c = 0; c < mesh_.numCells; ++c) {
+    PetscCall(PetscSectionSetDof(s, c, L.components));
+    for (size_t f = 0; f < L.fields.size(); ++f)
+      PetscCall(PetscSectionSetFieldDof(s, c, (PetscInt)f, L.fields[f].components));
+  }
+  PetscCall(PetscSectionSetUp(s));
+  PetscCall(DMSetLocalSection(mesh_.dm, s));
+  PetscCall(PetscSectionDestroy(&s));
+  return 0;
+}
+
+PetscErrorCode Simulation::setUpSolver() {
+  PetscCall(SetSolverDefaults(physics_->layout()));
+  PetscCall(TSCreate(comm_, &ts_));
+  PetscCall(TSSetDM(ts_, mesh_.dm));
+  PetscCall(TSSetType(ts_, TSBEULER));
+  PetscCall(TSSetIFunction(ts_, NULL, IFunction, this));
+  PetscCall(TSSetIJacobian(ts_, J_, J_, IJacobian, this));
+  PetscCall(TSSetTime(ts_, 0.0));
+  PetscCall(TSSetTimeStep(ts_, opt_.timeStep));
+  PetscCall(TSSetMaxTime(ts_, opt_.timeEnd));
+  PetscCall(TSSetMaxSteps(ts_, opt_.maxSteps));
+  PetscCall(TSSetExactFinalTime(ts_, TS_EXACTFINALTIME_MATCHSTEP));
+  PetscCall(TSSetMaxSNESFailures(ts_, -1)); // a failed Newton solve rejects the step; TSAdapt retries smaller
+  PetscCall(TSMonitorSet(ts_, Monitor, this, NULL));
+  PetscCall(TSSetPostStep(ts_, PostStep));
+  PetscCall(TSSetApplicationContext(ts_, this));
+  TSAdapt adapt;
+  PetscCall(TSGetAdapt(ts_, &adapt));
+  PetscCall(TSAdaptSetType(adapt, TSADAPTNONE));
+  PetscCall(TSSetFromOptions(ts_));
+  return 0;
+}
+
+PetscErrorCode Simulation::evaluateResidual(double time, double dt, Vec U, Vec Udot, Vec F) {
+  Vec Ul;
+  PetscCall(DMGetLocalVector(mesh_.dm, &Ul));
+  PetscCall(DMGlobalToLocal(mesh_.dm, U, INSERT_VALUES, Ul));
+  const PetscScalar *u, *ud;
+  PetscScalar *f;
+  PetscCall(VecGetArrayRead(Ul, &u));
+  PetscCall(VecGetArrayRead(Udot, &ud));
+  PetscCall(VecGetArray(F, &f));
+  StepContext ctx{time, dt};
+  PetscCall(assembler_->residual(ctx, u, ud, f));
+  PetscCall(VecRestoreArray(F, &f));
+  PetscCall(VecRestoreArrayRead(Udot, &ud));
+  PetscCall(VecRestoreArrayRead(Ul, &u));
+  PetscCall(DMRestoreLocalVector(mesh_.dm, &Ul));
+  return 0;
+}
+
+PetscErrorCode Simulation::IFunction(TS ts, PetscReal t, Vec U, Vec Udot, Vec F, void *ctx) {
+  auto *sim = static_cast<Simulation *>(ctx);
+  PetscReal dt;
+  PetscCall(TSGetTimeStep(ts, &dt));
+  PetscCall(sim->evaluateResidual(t, dt, U, Udot, F));
+  return 0;
+}
+
+PetscErrorCode Simulation::IJacobian(TS ts, PetscReal t, Vec U, Vec Udot, PetscReal shift, Mat A, Mat B, void *ctx) {
+  auto *sim = static_cast<Simulation *>(ctx);
+  PetscReal dt;
+  PetscCall(TSGetTimeStep(ts, &dt));
+  DM dm = sim->mesh_.dm;
+  Vec Ul;
+  PetscCall(DMGetLocalVector(dm, &Ul));
+  PetscCall(DMGlobalToLocal(dm, U, INSERT_VALUES, Ul));
+  const PetscScalar *u, *ud;
+  PetscCall(VecGetArrayRead(Ul, &u));
+  PetscCall(VecGetArrayRead(Udot, &ud));
+  StepContext sc{t, dt};
+  PetscCall(sim->assembler_->jacobian(sc, shift, u, ud, B));
+  PetscCall(VecRestoreArrayRead(Udot, &ud));
+  PetscCall(VecRestoreArrayRead(Ul, &u));
+  PetscCall(DMRestoreLocalVector(dm, &Ul));
+  if (A != B) {
+    PetscCall(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
+    PetscCall(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
+  }
+  return 0;
+}
+
+PetscErrorCode Simulation::monitorValues(Vec U, std::vector<double> *values) {
+  const std::vector<holdfast::Monitor> mons = physics_->monitors();
+  const size_t nm = mons.size();
+  std::vector<double> sum(nm, 0.0), mx(nm, -1e300), mn(nm, 1e300), cell(nm);
+  const PetscScalar *u;
+  PetscCall(VecGetArrayRead(U, &u));
+  for (PetscInt c = 0; c < mesh_.numCells; ++c) {
+    const PetscInt o = assembler_->ownedIndex(c);
+    if (o < 0) continue;
+    physics_->cellMonitors(mesh_.cells[c], &u[o], cell.data());
+    for (size_t m = 0; m < nm; ++m) {
+      sum[m] += cell[m];
+      mx[m] = std::max(mx[m], cell[m]);
+      mn[m] = std::min(mn[m], cell[m]);
+    }
+  }
+  PetscCall(VecRestoreArrayRead(U, &u));
+  std::vector<double> gsum(nm), gmx(nm), gmn(nm);
+  PetscCallMPI(MPI_Allreduce(sum.data(), gsum.data(), (int)nm, MPI_DOUBLE, MPI_SUM, comm_));
+  PetscCallMPI(MPI_Allreduce(mx.data(), gmx.data(), (int)nm, MPI_DOUBLE, MPI_MAX, comm_));
+  PetscCallMPI(MPI_Allreduce(mn.data(), gmn.data(), (int)nm, MPI_DOUBLE, MPI_MIN, comm_));
+  values->resize(nm);
+  for (size_t m = 0; m < nm; ++m)
+    (*values)[m] = mons[m].reduction == Monitor::Sum ? gsum[m] : mons[m].reduction == Monitor::Max ? gmx[m] : gmn[m];
+  return 0;
+}
+
+PetscErrorCode Simulation::errors(double time, std::vector<double> *err) {
+  const Layout &L = physics_->layout();
+  const int nc = L.components, ip = physics_->pinnedComponent();
+  std::vector<double> ex(nc), local(nc + 2, 0.0), global(nc + 2);
+  const PetscScalar *u;
+  PetscCall(VecGetArrayRead(U_, &u));
+  // mean pressure difference (the gauge) first
+  for (PetscInt c = 0; c < mesh_.numCells; ++c) {
+    const PetscInt o = assembler_->ownedIndex(c);
+    if (o < 0 || !physics_->exactSolution(mesh_.cells[c].x, time, ex.data())) continue;
+    if (ip >= 0) local[nc] += (u[o + ip] - ex[ip]) * mesh_.cells[c].volume;
+    local[nc + 1] += mesh_.cells[c].volume;
+  }
+  PetscCallMPI(MPI_Allreduce(local.data(), global.data(), nc + 2, MPI_DOUBLE, MPI_SUM, comm_));
+  const double gauge = global[nc + 1] > 0 ? global[nc] / global[nc + 1] : 0.0;
+  std::fill(local.begin(), local.end(), 0.0);
+  for (PetscInt c = 0; c < mesh_.numCells; ++c) {
+    const PetscInt o = assembler_->ownedIndex(c);
+    if (o < 0 || !physics_->exactSolution(mesh_.cells[c].x, time, ex.data())) continue;
+    for (int k = 0; k < nc; ++k) {
+      const double e = u[o + k] - ex[k] - (k == ip ? gauge : 0.0);
+      local[k] += e * e * mesh_.cells[c].volume;
+    }
+  }
+  PetscCall(VecRestoreArrayRead(U_, &u));
+  PetscCallMPI(MPI_Allreduce(local.data(), global.data(), nc, MPI_DOUBLE, MPI_SUM, comm_));
+  // one error per field: root of the sum over its components
+  err->clear();
+  for (const FieldInfo &f : L.fields) {
+    double s = 0;
+    for (int k = 0; k < f.components; ++k) s += global[f.offset + k];
+    err->push_back(std::sqrt(s));
+  }
+  return 0;
+}
+
+PetscErrorCode Simulation::PostStep(TS ts) {
+  Simulation *sim;
+  PetscCall(TSGetApplicationContext(ts, &sim));
+  if (sim->opt_.cflMax <= 0) return 0;
+  // Cell Courant number |u| dt sum(A)/(2V); the next step aims at cflMax, growing at most 20 %.
+  PetscReal dt;
+  PetscCall(TSGetTimeStep(ts, &dt));
+  Vec U;
+  PetscCall(TSGetSolution(ts, &U));
+  const PetscScalar *u;
+  const int dim = sim->mesh_.dim;
+  double cfl = 0;
+  PetscCall(VecGetArrayRead(U, &u));
+  for (PetscInt c = 0; c < sim->mesh_.numCells; ++c) {
+    const PetscInt o = sim->assembler_->ownedIndex(c);
+    if (o < 0) continue;
+    double s = 0;
+    for (int k = 0; k < dim; ++k) s += u[o + k] * u[o + k];
+    const CellGeom &g = sim->mesh_.cells[c];
+    cfl = std::max(cfl, std::sqrt(s) * dt * 0.5 * g.sumArea / g.volume);
+  }
+  PetscCall(VecRestoreArrayRead(U, &u));
+  double gcfl;
+  PetscCallMPI(MPI_Allreduce(&cfl, &gcfl, 1, MPI_DOUBLE, MPI_MAX, sim->comm_));
+  double next = dt * std::min(1.2, gcfl > 0 ? sim->opt_.cflMax / gcfl : 1.2);
+  if (sim->opt_.timeStepMax > 0) next = std::min(next, sim->opt_.timeStepMax);
+  PetscCall(TSSetTimeStep(ts, next));
+  return 0;
+}
+
+PetscErrorCode Simulation::Monitor(TS ts, PetscInt step, PetscReal time, Vec U, void *ctx) {
+  auto *sim = static_cast<Simulation *>(ctx);
+  SNES snes;
+  PetscInt newton, krylov, rejected;
+  PetscReal dt;
+  PetscCall(TSGetSNES(ts, &snes));
+  PetscCall(TSGetTimeStep(ts, &dt));
+  PetscCall(TSGetSNESIterations(ts, &newton));
+  PetscCall(TSGetKSPIterations(ts, &krylov));
+  PetscCall(TSGetStepRejections(ts, &rejected));
+  std::vector<double> mon;
+  PetscCall(sim->monitorValues(U, &mon));
+  const std::vector<holdfast::Monitor> names = sim->physics_->monitors();
+  PetscLogDouble now;
+  PetscCall(PetscTime(&now));
+  PetscMPIInt rank;
+  PetscCallMPI(MPI_Comm_rank(sim->comm_, &rank));
+  const PetscInt dNewton = newton - sim->lastNewton_, dKrylov = krylov - sim->lastKrylov_;
+  sim->lastNewton_ = newton;
+  sim->lastKrylov_ = krylov;
+  if (step == 0) {
+    sim->wallStart_ = now;
+    if (!rank) {
+      const std::string path = sim->opt_.outputDir + "/series.csv";
+      sim->csv_ = fopen(path.c_str(), "w");
+      PetscCheck(sim->csv_, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot write %s", path.c_str());
+      fprintf(sim->csv_, "step,time_s,dt_s,newton_its,krylov_its,rejected_steps,wall_s");
+      for (const auto &m : names) fprintf(sim->csv_, ",%s", m.name.c_str());
+      fprintf(sim->csv_, "\n");
+    }
+  }
+  if (!rank && sim->csv_) {
+    fprintf(sim->csv_, "%d,%.10g,%.6g,%d,%d,%d,%.4f", (int)step, time, dt, (int)dNewton, (int)dKrylov,
+            (int)(rejected - sim->rejected_), now - sim->wallStart_);
+    for (double v : mon) fprintf(sim->csv_, ",%.12g", v);
+    fprintf(sim->csv_, "\n");
+    fflush(sim->csv_);
+  }
+  if (!sim->opt_.quiet && step > 0) {
+    PetscCall(PetscPrintf(sim->comm_, "step %5d  t = %-10.5g s  dt = %-9.3g s  newton %2d  krylov %4d  %6.2f s",
+                          (int)step, time, dt, (int)dNewton, (int)dKrylov, now - sim->lastWall_));
+    for (size_t m = 0; m < mon.size() && m < 4; ++m)
+      PetscCall(PetscPrintf(sim->comm_, "  %s %.6g", names[m].name.c_str(), mon[m]));
+    PetscCall(PetscPrintf(sim->comm_, "\n"));
+  }
+  sim->rejected_ = rejected;
+  sim->lastWall_ = now;
+  const bool last = time >= sim->opt_.timeEnd * (1 - 1e-12);
+  if (step == 0 || (sim->opt_.outputInterval > 0 && time >= sim->nextOutput_ - 1e-12 * sim->opt_.timeEnd) || last) {
+    PetscCall(WriteSnapshot(sim->mesh_, *sim->physics_, *sim->assembler_, U, time, sim->snapshot_++,
+                            sim->opt_.outputDir));
+    while (sim->opt_.outputInterval > 0 && sim->nextOutput_ <= time + 1e-12 * sim->opt_.timeEnd)
+      sim->nextOutput_ += sim->opt_.outputInterval;
+  }
+  return 0;
+}
+
+PetscErrorCode Simulation::run() {
+  PetscMPIInt rank;
+  PetscCallMPI(MPI_Comm_rank(comm_, &rank));
+  if (!rank) {
+    // mkdir -p
+    std::string path;
+    for (size_t i = 0; i <= opt_.outputDir.size(); ++i) {
+      if (i == opt_.outputDir.size() || opt_.outputDir[i] == '/') {
+        if (!path.empty()) mkdir(path.c_str(), 0755);
+      }
+      if (i < opt_.outputDir.size()) path += opt_.outputDir[i];
+    }
+  }
+  PetscCallMPI(MPI_Barrier(comm_));
+  PetscCall(TSSolve(ts_, U_));
+  TSConvergedReason reason;
+  PetscCall(TSGetConvergedReason(ts_, &reason));
+  PetscCheck(reason >= 0, comm_, PETSC_ERR_NOT_CONVERGED, "Time stepping failed: %s (output written so far is kept in %s)",
+             TSConvergedReasons[reason], opt_.outputDir.c_str());
+  return 0;
+}
+
+} // namespace holdfast

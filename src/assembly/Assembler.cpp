@@ -1,0 +1,411 @@
+#include "holdfast/Assembler.hpp"
+#include <algorithm>
+#include <cmath>
+
+namespace holdfast {
+
+namespace {
+
+// Inverse of a symmetric positive (semi-)definite dim x dim matrix, lightly regularised so that a
+// direction without neighbours (a one-cell-thick channel) gets a zero gradient instead of a NaN.
+void invertSymmetric(int dim, double *M, double *Minv) {
+  double tr = 0;
+  for (int k = 0; k < dim; ++k) tr += M[k * dim + k];
+  for (int k = 0; k < dim; ++k) M[k * dim + k] += 1e-10 * tr / dim;
+  if (dim == 2) {
+    const double det = M[0] * M[3] - M[1] * M[2];
+    Minv[0] = M[3] / det;
+    Minv[1] = -M[1] / det;
+    Minv[2] = -M[2] / det;
+    Minv[3] = M[0] / det;
+  } else {
+    const double a = M[0], b = M[1], c = M[2], d = M[3], e = M[4], f = M[5], g = M[6], h = M[7], i = M[8];
+    const double A = e * i - f * h, B = -(d * i - f * g), C = d * h - e * g;
+    const double det = a * A + b * B + c * C;
+    Minv[0] = A / det;
+    Minv[3] = B / det;
+    Minv[6] = C / det;
+    Minv[1] = -(b * i - c * h) / det;
+    Minv[4] = (a * i - c * g) / det;
+    Minv[7] = -(a * h - b * g) / det;
+    Minv[2] = (b * f - c * e) / det;
+    Minv[5] = -(a * f - c * d) / det;
+    Minv[8] = (a * e - b * d) / det;
+  }
+}
+
+// Local dense block of a face or cell contribution: rows = nc equations of one cell, columns =
+// every unknown of a small list of cells.
+struct Block {
+  std::vector<PetscInt> cells;
+  std::vector<double> values; // row-major nc x (cells.size() * nc)
+  int nc = 0;
+  void reset(int ncomp) {
+    nc = ncomp;
+    cells.clear();
+  }
+  int position(PetscInt cell) {
+    for (size_t i = 0; i < cells.size(); ++i)
+      if (cells[i] == cell) return (int)i;
+    cells.push_back(cell);
+    return (int)cells.size() - 1;
+  }
+  void zero() { values.assign((size_t)nc * cells.size() * nc, 0.0); }
+  double &at(int row, int pos, int comp) { return values[(size_t)row * cells.size() * nc + pos * nc + comp]; }
+};
+
+} // namespace
+
+Assembler::Assembler(Mesh &mesh, Physics &physics)
+    : mesh_(mesh), phys_(physics), dim_(mesh.dim), nc_(physics.layout().components), nq_(physics.numGradients()) {}
+
+PetscErrorCode Assembler::setUp() {
+  DM dm = mesh_.dm;
+  const PetscInt n = mesh_.numCells;
+  PetscSection local, global;
+  PetscCall(DMGetLocalSection(dm, &local));
+  PetscCall(DMGetGlobalSection(dm, &global));
+  PetscInt rstart;
+  {
+    Vec g;
+    PetscCall(DMGetGlobalVector(dm, &g));
+    PetscCall(VecGetOwnershipRange(g, &rstart, NULL));
+    PetscCall(DMRestoreGlobalVector(dm, &g));
+  }
+  localIndex_.resize(n);
+  ownedIndex_.assign(n, -1);
+  for (PetscInt c = 0; c < n; ++c) {
+    PetscInt off, goff;
+    PetscCall(PetscSectionGetOffset(local, c, &off));
+    PetscCall(PetscSectionGetOffset(global, c, &goff));
+    localIndex_[c] = off;
+    if (mesh_.level[c] == 0) ownedIndex_[c] = goff - rstart;
+  }
+  neighbours_.assign(n, {});
+  minv_.assign((size_t)n * nq_ * dim_ * dim_, 0.0);
+  dQOffset_.assign(n + 1, 0);
+  for (PetscInt c = 0; c < n; ++c) {
+    if (mesh_.level[c] <= 1) {
+      std::vector<double> M((size_t)nq_ * dim_ * dim_, 0.0);
+      for (int id : mesh_.cellFaces[c]) {
+        const FaceGeom &f = mesh_.faces[id];
+        const double w = 1.0 / (f.dist * f.dist);
+        if (f.right >= 0) neighbours_[c].push_back(f.left == c ? f.right : f.left);
+        for (int q = 0; q < nq_; ++q) {
+          if (f.right < 0 && !phys_.boundaryInGradient(q, f.region)) continue;
+          for (int a = 0; a < dim_; ++a)
+            for (int b = 0; b < dim_; ++b) M[(q * dim_ + a) * dim_ + b] += w * f.d[a] * f.d[b];
+        }
+      }
+      for (int q = 0; q < nq_; ++q)
+        invertSymmetric(dim_, &M[q * dim_ * dim_], &minv_[((size_t)c * nq_ + q) * dim_ * dim_]);
+    }
+    dQOffset_[c + 1] = dQOffset_[c] + (mesh_.level[c] <= 1 ? (size_t)nq_ * dim_ * (1 + neighbours_[c].size()) * nc_ : 0);
+  }
+  Q_.assign((size_t)n * nq_ * dim_, 0.0);
+  dQ_.assign(dQOffset_[n], 0.0);
+
+  // Gauge cell: the owned cell nearest the lower corner of the domain, the same on any rank count.
+  pinCell_ = -1;
+  if (phys_.pinnedComponent() >= 0) {
+    struct {
+      double d;
+      int rank;
+    } mine = {1e300, 0}, best;
+    PetscMPIInt rank;
+    PetscCallMPI(MPI_Comm_rank(PetscObjectComm((PetscObject)dm), &rank));
+    mine.rank = rank;
+    PetscInt cand = -1;
+    for (PetscInt c = 0; c < n; ++c) {
+      if (mesh_.level[c]) continue;
+      double d = 0;
+      for (int k = 0; k < dim_; ++k) d += std::pow(mesh_.cells[c].x[k] - mesh_.lower[k], 2);
+      if (d < mine.d) {
+        mine.d = d;
+        cand = c;
+      }
+    }
+    PetscCallMPI(MPI_Allreduce(&mine, &best, 1, MPI_DOUBLE_INT, MPI_MINLOC, PetscObjectComm((PetscObject)dm)));
+    if (best.rank == rank) pinCell_ = cand;
+  }
+  return 0;
+}
+
+void Assembler::gradients(const PetscScalar *U, const StepContext &ctx) {
+  const PetscInt n = mesh_.numCells;
+  const int qd = nq_ * dim_;
+  std::vector<double> acc((size_t)n * qd, 0.0), delta(nq_);
+  for (const FaceGeom &f : mesh_.faces) {
+    const double w = 1.0 / (f.dist * f.dist);
+    if (f.right >= 0) phys_.faceDifferences(f, cellState(U, f.left), cellState(U, f.right), delta.data());
+    else phys_.boundaryDifferences(f, mesh_.cells[f.left], cellState(U, f.left), ctx, delta.data());
+    for (int s = 0; s < 2; ++s) {
+      const PetscInt c = s ? f.right : f.left;
+      if (c < 0 || mesh_.level[c] > 1) continue;
+      for (int q = 0; q < nq_; ++q) {
+        if (f.right < 0 && !phys_.boundaryInGradient(q, f.region)) continue;
+        for (int k = 0; k < dim_; ++k) acc[(size_t)c * qd + q * dim_ + k] += w * f.d[k] * delta[q];
+      }
+    }
+  }
+  for (PetscInt c = 0; c < n; ++c) {
+    if (mesh_.level[c] > 1) continue;
+    for (int q = 0; q < nq_; ++q) {
+      const double *Mi = &minv_[((size_t)c * nq_ + q) * dim_ * dim_];
+      for (int a = 0; a < dim_; ++a) {
+        double s = 0;
+        for (int b = 0; b < dim_; ++b) s += Mi[a * dim_ + b] * acc[(size_t)c * qd + q * dim_ + b];
+        Q_[(size_t)c * qd + q * dim_ + a] = s;
+      }
+    }
+  }
+}
+
+void Assembler::gradientDerivatives(const PetscScalar *U, const StepContext &ctx) {
+  const PetscInt n = mesh_.numCells;
+  const int qd = nq_ * dim_;
+  std::vector<ADReal> UP(nc_), UN(nc_), delta(nq_), acc(qd);
+  for (PetscInt c = 0; c < n; ++c) {
+    if (mesh_.level[c] > 1) continue;
+    const int nvar = (int)(1 + neighbours_[c].size()) * nc_;
+    const double *u = cellState(U, c);
+    for (int k = 0; k < nc_; ++k) UP[k] = ADReal(nvar, k, u[k]);
+    for (auto &a : acc) a = ADReal(nvar, 0.0);
+    int j = 0;
+    for (int id : mesh_.cellFaces[c]) {
+      const FaceGeom &f = mesh_.faces[id];
+      const double w = 1.0 / (f.dist * f.dist);
+      if (f.right >= 0) {
+        ++j;
+        const double *un = cellState(U, f.left == c ? f.right : f.left);
+        for (int k = 0; k < nc_; ++k) UN[k] = ADReal(nvar, j * nc_ + k, un[k]);
+        if (f.left == c) phys_.faceDifferences(f, UP.data(), UN.data(), delta.data());
+        else phys_.faceDifferences(f, UN.data(), UP.data(), delta.data());
+      } else phys_.boundaryDifferences(f, mesh_.cells[c], UP.data(), ctx, delta.data());
+      for (int q = 0; q < nq_; ++q) {
+        if (f.right < 0 && !phys_.boundaryInGradient(q, f.region)) continue;
+        for (int k = 0; k < dim_; ++k) acc[q * dim_ + k] += w * f.d[k] * delta[q];
+      }
+    }
+    double *dq = &dQ_[dQOffset_[c]];
+    for (int q = 0; q < nq_; ++q) {
+      const double *Mi = &minv_[((size_t)c * nq_ + q) * dim_ * dim_];
+      for (int a = 0; a < dim_; ++a) {
+        ADReal s(nvar, 0.0);
+        for (int b = 0; b < dim_; ++b) s += Mi[a * dim_ + b] * acc[q * dim_ + b];
+        Q_[(size_t)c * qd + q * dim_ + a] = s.val();
+        for (int v = 0; v < nvar; ++v) dq[(size_t)(q * dim_ + a) * nvar + v] = s.dx(v);
+      }
+    }
+  }
+}
+
+PetscErrorCode Assembler::residual(const StepContext &ctx, const PetscScalar *U, const PetscScalar *Udot,
+                                   PetscScalar *F) {
+  gradients(U, ctx);
+  const int qd = nq_ * dim_;
+  for (PetscInt c = 0; c < mesh_.numCells; ++c)
+    if (ownedIndex_[c] >= 0)
+      for (int k = 0; k < nc_; ++k) F[ownedIndex_[c] + k] = 0.0;
+  std::vector<double> flux(nc_), R(nc_);
+  for (const FaceGeom &f : mesh_.faces) {
+    const PetscInt L = f.left, Rr = f.right;
+    const bool ownL = ownedIndex_[L] >= 0, ownR = Rr >= 0 && ownedIndex_[Rr] >= 0;
+    if (!ownL && !ownR) continue;
+    if (Rr >= 0)
+      phys_.interiorFlux(f, mesh_.cells[L], mesh_.cells[Rr], cellState(U, L), cellState(U, Rr), &Q_[(size_t)L * qd],
+                         &Q_[(size_t)Rr * qd], ctx, flux.data());
+    else phys_.boundaryFlux(f, mesh_.cells[L], cellState(U, L), &Q_[(size_t)L * qd], ctx, flux.data());
+    for (int k = 0; k < nc_; ++k) {
+      if (ownL) F[ownedIndex_[L] + k] += flux[k];
+      if (ownR) F[ownedIndex_[Rr] + k] -= flux[k];
+    }
+  }
+  for (PetscInt c = 0; c < mesh_.numCells; ++c) {
+    if (ownedIndex_[c] < 0) continue;
+    phys_.cellResidual(mesh_.cells[c], cellState(U, c), &Udot[ownedIndex_[c]], &Q_[(size_t)c * qd], ctx, R.data());
+    for (int k = 0; k < nc_; ++k) F[ownedIndex_[c] + k] += R[k];
+  }
+  if (pinCell_ >= 0) {
+    const int ip = phys_.pinnedComponent();
+    phys_.pinResidual(mesh_.cells[pinCell_], cellState(U, pinCell_), ctx, R.data());
+    F[ownedIndex_[pinCell_] + ip] = R[ip];
+  }
+  return 0;
+}
+
+PetscErrorCode Assembler::jacobian(const StepContext &ctx, PetscReal shift, const PetscScalar *U,
+                                   const PetscScalar *Udot, Mat J) {
+  gradientDerivatives(U, ctx);
+  const int qd = nq_ * dim_;
+  const int pinLocal = pinCell_ >= 0 ? (int)(localIndex_[pinCell_] + phys_.pinnedComponent()) : -1;
+  PetscCall(MatZeroEntries(J));
+  Block blk;
+  std::vector<ADReal> UL(nc_), UR(nc_), QL(qd), QR(qd), Fad(nc_), Udad(nc_);
+  std::vector<PetscInt> rows(nc_), cols;
+  // Columns of a contribution: the cell, its neighbours (through its gradients), registered before
+  // the block is zeroed.
+  auto registerStencil = [&](PetscInt c) {
+    blk.position(c);
+    for (PetscInt nb : neighbours_[c]) blk.position(nb);
+  };
+  // Adds d(contribution)/d(gradients of c) * d(gradients of c)/d(unknowns) to the block.
+  auto chainGradients = [&](PetscInt c, int seed0) {
+    const size_t ns = 1 + neighbours_[c].size();
+    const int nvar = (int)ns * nc_;
+    const double *dq = &dQ_[dQOffset_[c]];
+    int pos[32];
+    pos[0] = blk.position(c);
+    for (size_t s = 1; s < ns; ++s) pos[s] = blk.position(neighbours_[c][s - 1]);
+    for (int r = 0; r < nc_; ++r)
+      for (int m = 0; m < qd; ++m) {
+        const double a = Fad[r].dx(seed0 + m);
+        if (a == 0.0) continue;
+        const double *row = &dq[(size_t)m * nvar];
+        for (size_t s = 0; s < ns; ++s)
+          for (int j = 0; j < nc_; ++j) blk.at(r, pos[s], j) += a * row[s * nc_ + j];
+      }
+  };
+  auto insert = [&](PetscInt c, double sign) -> PetscErrorCode {
+    if (ownedIndex_[c] < 0) return 0;
+    for (int k = 0; k < nc_; ++k) {
+      rows[k] = localIndex_[c] + k;
+      if (rows[k] == pinLocal) rows[k] = -1;
+    }
+    cols.resize(blk.cells.size() * nc_);
+    for (size_t s = 0; s < blk.cells.size(); ++s)
+      for (int j = 0; j < nc_; ++j) cols[s * nc_ + j] = localIndex_[blk.cells[s]] + j;
+    if (sign != 1.0)
+      for (double &v : blk.values) v *= sign;
+    PetscCall(MatSetValuesLocal(J, nc_, rows.data(), (PetscInt)cols.size(), cols.data(), blk.values.data(), ADD_VALUES));
+    if (sign != 1.0)
+      for (double &v : blk.values) v *= sign;
+    return 0;
+  };
+
+  for (const FaceGeom &f : mesh_.faces) {
+    const PetscInt L = f.left, R = f.right;
+    const bool ownL = ownedIndex_[L] >= 0, ownR = R >= 0 && ownedIndex_[R] >= 0;
+    if (!ownL && !ownR) continue;
+    blk.reset(nc_);
+    const double *uL = cellState(U, L);
+    if (R >= 0) {
+      const int nvar = 2 * (nc_ + qd);
+      const double *uR = cellState(U, R);
+      for (int k = 0; k < nc_; ++k) {
+        UL[k] = ADReal(nvar, k, uL[k]);
+        UR[k] = ADReal(nvar, nc_ + k, uR[k]);
+      }
+      for (int m = 0; m < qd; ++m) {
+        QL[m] = ADReal(nvar, 2 * nc_ + m, Q_[(size_t)L * qd + m]);
+        QR[m] = ADReal(nvar, 2 * nc_ + qd + m, Q_[(size_t)R * qd + m]);
+      }
+      phys_.interiorFlux(f, mesh_.cells[L], mesh_.cells[R], UL.data(), UR.data(), QL.data(), QR.data(), ctx,
+                         Fad.data());
+      registerStencil(L);
+      registerStencil(R);
+      blk.zero();
+      const int pL = blk.position(L), pR = blk.position(R);
+      for (int r = 0; r < nc_; ++r)
+        for (int j = 0; j < nc_; ++j) {
+          blk.at(r, pL, j) += Fad[r].dx(j);
+          blk.at(r, pR, j) += Fad[r].dx(nc_ + j);
+        }
+      chainGradients(L, 2 * nc_);
+      chainGradients(R, 2 * nc_ + qd);
+    } else {
+      const int nvar = nc_ + qd;
+      for (int k = 0; k < nc_; ++k) UL[k] = ADReal(nvar, k, uL[k]);
+      for (int m = 0; m < qd; ++m) QL[m] = ADReal(nvar, nc_ + m, Q_[(size_t)L * qd + m]);
+      phys_.boundaryFlux(f, mesh_.cells[L], UL.data(), QL.data(), ctx, Fad.data());
+      registerStencil(L);
+      blk.zero();
+      for (int r = 0; r < nc_; ++r)
+        for (int j = 0; j < nc_; ++j) blk.at(r, 0, j) += Fad[r].dx(j);
+      chainGradients(L, nc_);
+    }
+    PetscCall(insert(L, 1.0));
+    if (R >= 0) PetscCall(insert(R, -1.0));
+  }
+
+  for (PetscInt c = 0; c < mesh_.numCells; ++c) {
+    if (ownedIndex_[c] < 0) continue;
+    const int nvar = 2 * nc_ + qd;
+    const double *u = cellState(U, c), *ud = &Udot[ownedIndex_[c]];
+    for (int k = 0; k < nc_; ++k) {
+      UL[k] = ADReal(nvar, k, u[k]);
+      Udad[k] = ADReal(nvar, nc_ + k, ud[k]);
+    }
+    for (int m = 0; m < qd; ++m) QL[m] = ADReal(nvar, 2 * nc_ + m, Q_[(size_t)c * qd + m]);
+    phys_.cellResidual(mesh_.cells[c], UL.data(), Udad.data(), QL.data(), ctx, Fad.data());
+    blk.reset(nc_);
+    registerStencil(c);
+    blk.zero();
+    for (int r = 0; r < nc_; ++r)
+      for (int j = 0; j < nc_; ++j) blk.at(r, 0, j) += Fad[r].dx(j) + shift * Fad[r].dx(nc_ + j);
+    chainGradients(c, 2 * nc_);
+    PetscCall(insert(c, 1.0));
+  }
+
+  if (pinCell_ >= 0) {
+    const int ip = phys_.pinnedComponent();
+    const double *u = cellState(U, pinCell_);
+    for (int k = 0; k < nc_; ++k) UL[k] = ADReal(nc_, k, u[k]);
+    phys_.pinResidual(mesh_.cells[pinCell_], UL.data(), ctx, Fad.data());
+    PetscInt row = pinLocal, cidx[8];
+    double vals[8];
+    for (int j = 0; j < nc_; ++j) {
+      cidx[j] = localIndex_[pinCell_] + j;
+      vals[j] = Fad[ip].dx(j);
+    }
+    PetscCall(MatSetValuesLocal(J, 1, &row, nc_, cidx, vals, ADD_VALUES));
+  }
+  PetscCall(MatAssemblyBegin(J, MAT_FINAL_ASSEMBLY));
+  PetscCall(MatAssemblyEnd(J, MAT_FINAL_ASSEMBLY));
+  return 0;
+}
+
+PetscErrorCode Assembler::createMatrix(Mat *J) {
+  DM dm = mesh_.dm;
+  PetscCall(DMSetMatrixPreallocateSkip(dm, PETSC_TRUE));
+  PetscCall(DMCreateMatrix(dm, J));
+  ISLocalToGlobalMapping l2g;
+  PetscCall(DMGetLocalToGlobalMapping(dm, &l2g));
+  PetscCall(MatSetLocalToGlobalMapping(*J, l2g, l2g));
+  PetscInt m, nloc, M, N;
+  PetscCall(MatGetLocalSize(*J, &m, &nloc));
+  PetscCall(MatGetSize(*J, &M, &N));
+  Mat P;
+  PetscCall(MatCreate(PetscObjectComm((PetscObject)dm), &P));
+  PetscCall(MatSetType(P, MATPREALLOCATOR));
+  PetscCall(MatSetSizes(P, m, nloc, M, N));
+  PetscCall(MatSetLocalToGlobalMapping(P, l2g, l2g));
+  PetscCall(MatSetUp(P));
+  std::vector<PetscInt> rows(nc_), cols;
+  std::vector<PetscInt> stencil;
+  std::vector<double> zeros;
+  for (PetscInt c = 0; c < mesh_.numCells; ++c) {
+    if (ownedIndex_[c] < 0) continue;
+    stencil.assign(1, c);
+    for (PetscInt a : neighbours_[c]) {
+      stencil.push_back(a);
+      for (PetscInt b : neighbours_[a]) stencil.push_back(b);
+    }
+    std::sort(stencil.begin(), stencil.end());
+    stencil.erase(std::unique(stencil.begin(), stencil.end()), stencil.end());
+    cols.clear();
+    for (PetscInt s : stencil)
+      for (int j = 0; j < nc_; ++j) cols.push_back(localIndex_[s] + j);
+    for (int k = 0; k < nc_; ++k) rows[k] = localIndex_[c] + k;
+    zeros.assign(rows.size() * cols.size(), 0.0);
+    PetscCall(MatSetValuesLocal(P, nc_, rows.data(), (PetscInt)cols.size(), cols.data(), zeros.data(), INSERT_VALUES));
+  }
+  PetscCall(MatAssemblyBegin(P, MAT_FINAL_ASSEMBLY));
+  PetscCall(MatAssemblyEnd(P, MAT_FINAL_ASSEMBLY));
+  PetscCall(MatPreallocatorPreallocate(P, PETSC_TRUE, *J));
+  PetscCall(MatDestroy(&P));
+  PetscCall(MatSetOption(*J, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
+  return 0;
+}
+
+} // namespace holdfast

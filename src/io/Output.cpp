@@ -1,0 +1,57 @@
+#include "holdfast/Output.hpp"
+#include <cstdio>
+#include <vector>
+
+namespace holdfast {
+
+PetscErrorCode WriteSnapshot(const Mesh &mesh, const Physics &physics, const Assembler &assembler, Vec U,
+                             double time, int index, const std::string &dir) {
+  MPI_Comm comm = PetscObjectComm((PetscObject)mesh.dm);
+  const Layout &L = physics.layout();
+  const int dim = mesh.dim, nc = L.components, width = dim + 1 + nc;
+  std::vector<double> rows;
+  const PetscScalar *u;
+  PetscCall(VecGetArrayRead(U, &u));
+  for (PetscInt c = 0; c < mesh.numCells; ++c) {
+    const PetscInt o = assembler.ownedIndex(c);
+    if (o < 0) continue;
+    for (int k = 0; k < dim; ++k) rows.push_back(mesh.cells[c].x[k]);
+    rows.push_back(mesh.cells[c].volume);
+    for (int k = 0; k < nc; ++k) rows.push_back(u[o + k]);
+  }
+  PetscCall(VecRestoreArrayRead(U, &u));
+  PetscMPIInt rank, size;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  PetscCallMPI(MPI_Comm_size(comm, &size));
+  int n = (int)rows.size();
+  std::vector<int> counts(size), displs(size, 0);
+  PetscCallMPI(MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm));
+  std::vector<double> all;
+  if (!rank) {
+    for (int r = 1; r < size; ++r) displs[r] = displs[r - 1] + counts[r - 1];
+    all.resize(displs[size - 1] + counts[size - 1]);
+  }
+  PetscCallMPI(MPI_Gatherv(rows.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0, comm));
+  if (!rank) {
+    char path[PETSC_MAX_PATH_LEN];
+    std::snprintf(path, sizeof path, "%s/cells.%04d.csv", dir.c_str(), index);
+    FILE *fp = fopen(path, "w");
+    PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot write %s", path);
+    fprintf(fp, "# time = %.10g s\n", time);
+    const char *axes[] = {"x", "y", "z"};
+    for (int k = 0; k < dim; ++k) fprintf(fp, "%s,", axes[k]);
+    fprintf(fp, "volume");
+    for (const FieldInfo &f : L.fields)
+      for (int k = 0; k < f.components; ++k)
+        f.components > 1 ? fprintf(fp, ",%s_%s", f.name.c_str(), axes[k]) : fprintf(fp, ",%s", f.name.c_str());
+    fprintf(fp, "\n");
+    for (size_t i = 0; i < all.size(); i += width) {
+      for (int k = 0; k < width; ++k) fprintf(fp, k ? ",%.10g" : "%.10g", all[i + k]);
+      fprintf(fp, "\n");
+    }
+    fclose(fp);
+  }
+  return 0;
+}
+
+} // namespace holdfast

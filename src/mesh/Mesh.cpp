@@ -1,0 +1,286 @@
+#include "holdfast/Mesh.hpp"
+#include <algorithm>
+#include <petscsf.h>
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <unistd.h>
+
+namespace holdfast {
+
+Mesh::~Mesh() {
+  if (dm) DMDestroy(&dm);
+}
+
+namespace {
+
+bool endsWith(const std::string &s, const std::string &suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// A missing .msh is meshed from the .geo beside it (scenes keep only the .geo).
+PetscErrorCode EnsureMeshFile(MPI_Comm comm, bool *fromFile) {
+  char name[PETSC_MAX_PATH_LEN];
+  PetscBool set;
+  PetscCall(PetscOptionsGetString(NULL, NULL, "-dm_plex_filename", name, sizeof name, &set));
+  *fromFile = set;
+  if (!set) return 0;
+  std::string file(name);
+  PetscMPIInt rank;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  int ok = access(file.c_str(), R_OK) == 0;
+  if (!ok && endsWith(file, ".msh")) {
+    const std::string geo = file.substr(0, file.size() - 4) + ".geo";
+    PetscCheck(access(geo.c_str(), R_OK) == 0, comm, PETSC_ERR_FILE_OPEN,
+               "Mesh file %s does not exist, and there is no %s to mesh it from", file.c_str(), geo.c_str());
+    if (!rank) {
+      PetscCall(PetscPrintf(PETSC_COMM_SELF, "holdfast: meshing %s with gmsh\n", geo.c_str()));
+      const std::string cmd = "gmsh -v 1 -3 -format msh41 -o '" + file + "' '" + geo + "' > /dev/null";
+      PetscCheck(std::system(cmd.c_str()) == 0, PETSC_COMM_SELF, PETSC_ERR_LIB, "gmsh failed: %s", cmd.c_str());
+    }
+    PetscCallMPI(MPI_Barrier(comm));
+    ok = access(file.c_str(), R_OK) == 0;
+  }
+  PetscCheck(ok, comm, PETSC_ERR_FILE_OPEN, "Mesh file %s does not exist", file.c_str());
+  PetscBool has;
+  PetscCall(PetscOptionsHasName(NULL, NULL, "-dm_plex_gmsh_use_regions", &has));
+  if (!has) PetscCall(PetscOptionsSetValue(NULL, "-dm_plex_gmsh_use_regions", "1"));
+  return 0;
+}
+
+// Deterministic sinusoidal distortion of interior vertices (boundary vertices stay), for
+// verification on non-orthogonal meshes. Applied after distribution; identical on every rank.
+PetscErrorCode DistortMesh(DM dm, double amplitude, const double *lo, const double *hi) {
+  if (amplitude == 0) return 0;
+  PetscInt dim, n, nglobal, cStart, cEnd;
+  PetscCall(DMGetDimension(dm, &dim));
+  PetscCall(DMPlexGetHeightStratum(dm, 0, &cStart, &cEnd));
+  // mean cell size from the global cell count
+  PetscInt nloc = cEnd - cStart;
+  PetscCallMPI(MPI_Allreduce(&nloc, &nglobal, 1, MPIU_INT, MPI_SUM, PetscObjectComm((PetscObject)dm)));
+  double volume = 1;
+  for (int k = 0; k < dim; ++k) volume *= hi[k] - lo[k];
+  const double h = std::pow(volume / (double)nglobal, 1.0 / dim);
+  Vec coords;
+  PetscScalar *x;
+  PetscCall(DMGetCoordinatesLocal(dm, &coords));
+  PetscCall(VecGetLocalSize(coords, &n));
+  PetscCall(VecGetArray(coords, &x));
+  for (PetscInt i = 0; i < n; i += dim) {
+    double s = 1;
+    for (int k = 0; k < dim; ++k) s *= std::sin(2 * M_PI * (x[i + k] - lo[k]) / (hi[k] - lo[k]));
+    for (int k = 0; k < dim; ++k) x[i + k] += amplitude * h * s * (k % 2 ? -1.0 : 1.0);
+  }
+  PetscCall(VecRestoreArray(coords, &x));
+  PetscCall(DMSetCoordinatesLocal(dm, coords));
+  return 0;
+}
+
+// Region names: Gmsh physical names (labels made by -dm_plex_gmsh_use_regions), or for a box the
+// six sides left/right (x), bottom/top (y in 2D, z in 3D) and front/back (y in 3D).
+PetscErrorCode RegionNames(DM dm, bool fromFile, int dim, std::vector<std::string> *names) {
+  names->clear();
+  if (!fromFile) {
+    if (dim == 2) *names = {"left", "right", "bottom", "top"};
+    else *names = {"left", "right", "front", "back", "bottom", "top"};
+    return 0;
+  }
+  static const std::set<std::string> builtin = {"depth", "celltype", "Cell Sets", "Face Sets", "Vertex Sets",
+                                                "Edge Sets", "marker", "ghost", "vtk", "dim"};
+  PetscInt nl;
+  PetscCall(DMGetNumLabels(dm, &nl));
+  for (PetscInt l = 0; l < nl; ++l) {
+    const char *name;
+    PetscCall(DMGetLabelName(dm, l, &name));
+    if (!builtin.count(name)) names->push_back(name);
+  }
+  std::sort(names->begin(), names->end());
+  return 0;
+}
+
+PetscErrorCode BoxRegion(const double *xf, const double *lo, const double *hi, int dim, int *region) {
+  const double tol = 1e-9;
+  *region = -1;
+  for (int k = 0; k < dim && *region < 0; ++k) {
+    const double L = hi[k] - lo[k];
+    // index into {left,right,(front,back),bottom,top}
+    const int axis = dim == 2 ? k : (k == 0 ? 0 : (k == 1 ? 1 : 2));
+    if (std::fabs(xf[k] - lo[k]) < tol * L) *region = 2 * axis;
+    else if (std::fabs(xf[k] - hi[k]) < tol * L) *region = 2 * axis + 1;
+  }
+  return 0;
+}
+
+} // namespace
+
+PetscErrorCode CreateMesh(MPI_Comm comm, Mesh *mesh) {
+  bool fromFile;
+  PetscCall(EnsureMeshFile(comm, &fromFile));
+  // Box meshes are quadrilateral/hexahedral unless asked otherwise (Debian's PETSc has no simplex
+  // generator; simplex meshes come from Gmsh).
+  PetscBool simplexSet;
+  PetscCall(PetscOptionsHasName(NULL, NULL, "-dm_plex_simplex", &simplexSet));
+  if (!simplexSet && !fromFile) PetscCall(PetscOptionsSetValue(NULL, "-dm_plex_simplex", "0"));
+  DM dm;
+  PetscCall(DMCreate(comm, &dm));
+  PetscCall(DMSetType(dm, DMPLEX));
+  PetscCall(DMSetBasicAdjacency(dm, PETSC_TRUE, PETSC_FALSE)); // finite-volume (face) adjacency
+  PetscCall(DMSetFromOptions(dm));
+  PetscCall(DMSetBasicAdjacency(dm, PETSC_TRUE, PETSC_FALSE));
+  PetscMPIInt size;
+  PetscCallMPI(MPI_Comm_size(comm, &size));
+  if (size > 1) {
+    PetscInt overlap;
+    PetscCall(DMPlexGetOverlap(dm, &overlap));
+    if (overlap < 2) {
+      DM odm;
+      PetscCall(DMPlexDistributeOverlap(dm, 2 - overlap, NULL, &odm));
+      if (odm) {
+        PetscCall(DMDestroy(&dm));
+        dm = odm;
+      }
+    }
+  }
+  PetscCall(DMSetBasicAdjacency(dm, PETSC_TRUE, PETSC_FALSE));
+  PetscInt dim;
+  PetscCall(DMGetDimension(dm, &dim));
+  PetscCheck(dim == 2 || dim == 3, comm, PETSC_ERR_SUP, "holdfast runs 2D and 3D meshes, this one is %dD",
+             (int)dim);
+  mesh->dm = dm;
+  mesh->dim = (int)dim;
+  {
+    PetscReal lo[3], hi[3];
+    PetscCall(DMGetBoundingBox(dm, lo, hi));
+    for (int k = 0; k < dim; ++k) {
+      mesh->lower[k] = lo[k];
+      mesh->upper[k] = hi[k];
+    }
+  }
+  PetscReal distortion = 0;
+  PetscOptionsBegin(comm, NULL, "Mesh", "holdfast");
+  PetscCall(PetscOptionsReal("-holdfast_mesh_distortion",
+                             "Sinusoidal distortion of interior vertices, in mean cell sizes [-]", NULL, distortion,
+                             &distortion, NULL));
+  PetscOptionsEnd();
+  PetscCall(DistortMesh(dm, distortion, mesh->lower, mesh->upper));
+  PetscCall(DMViewFromOptions(dm, NULL, "-holdfast_dm_view"));
+
+  // Ownership and levels.
+  PetscInt cStart, cEnd, fStart, fEnd;
+  PetscCall(DMPlexGetHeightStratum(dm, 0, &cStart, &cEnd));
+  PetscCall(DMPlexGetHeightStratum(dm, 1, &fStart, &fEnd));
+  PetscCheck(cStart == 0, comm, PETSC_ERR_SUP, "Cells must be numbered first in the plex chart");
+  const PetscInt nCells = cEnd - cStart;
+  mesh->numCells = nCells;
+  mesh->level.assign(nCells, 0);
+  {
+    PetscSF sf;
+    PetscInt nleaves;
+    const PetscInt *ilocal;
+    PetscCall(DMGetPointSF(dm, &sf));
+    PetscCall(PetscSFGetGraph(sf, NULL, &nleaves, &ilocal, NULL));
+    for (PetscInt i = 0; i < nleaves; ++i) {
+      const PetscInt p = ilocal ? ilocal[i] : i;
+      if (p >= cStart && p < cEnd) mesh->level[p] = 2;
+    }
+  }
+  mesh->numOwned = std::count(mesh->level.begin(), mesh->level.end(), 0);
+  PetscCallMPI(MPI_Allreduce(&mesh->numOwned, &mesh->numGlobalCells, 1, MPIU_INT, MPI_SUM, comm));
+  // first ring of ghosts
+  for (PetscInt f = fStart; f < fEnd; ++f) {
+    PetscInt ns;
+    const PetscInt *supp;
+    PetscCall(DMPlexGetSupportSize(dm, f, &ns));
+    PetscCall(DMPlexGetSupport(dm, f, &supp));
+    if (ns == 2) {
+      if (mesh->level[supp[0]] == 0 && mesh->level[supp[1]] == 2) mesh->level[supp[1]] = 1;
+      if (mesh->level[supp[1]] == 0 && mesh->level[supp[0]] == 2) mesh->level[supp[0]] = 1;
+    }
+  }
+
+  // Cell geometry.
+  mesh->cells.resize(nCells);
+  for (PetscInt c = 0; c < nCells; ++c) {
+    PetscReal vol, x[3] = {0, 0, 0};
+    PetscCall(DMPlexComputeCellGeometryFVM(dm, c, &vol, x, NULL));
+    for (int k = 0; k < dim; ++k) mesh->cells[c].x[k] = x[k];
+    mesh->cells[c].volume = vol;
+  }
+
+  PetscCall(RegionNames(dm, fromFile, (int)dim, &mesh->regions));
+  std::vector<DMLabel> labels;
+  for (const auto &r : mesh->regions) {
+    DMLabel l = NULL;
+    if (fromFile) PetscCall(DMGetLabel(dm, r.c_str(), &l));
+    labels.push_back(l);
+  }
+
+  // Faces.
+  mesh->cellFaces.assign(nCells, {});
+  for (PetscInt f = fStart; f < fEnd; ++f) {
+    PetscInt ns;
+    const PetscInt *supp;
+    PetscCall(DMPlexGetSupportSize(dm, f, &ns));
+    PetscCall(DMPlexGetSupport(dm, f, &supp));
+    if (ns == 0) continue;
+    const bool needed = mesh->level[supp[0]] <= 1 || (ns == 2 && mesh->level[supp[1]] <= 1);
+    if (!needed) continue;
+    if (ns == 1 && mesh->level[supp[0]] == 2) continue; // cut at the edge of the overlap
+    FaceGeom g;
+    PetscReal area, x[3] = {0, 0, 0}, nrm[3] = {0, 0, 0};
+    PetscCall(DMPlexComputeCellGeometryFVM(dm, f, &area, x, nrm));
+    g.area = area;
+    g.left = supp[0];
+    g.right = ns == 2 ? supp[1] : -1;
+    const CellGeom &L = mesh->cells[g.left];
+    double nn = 0;
+    for (int k = 0; k < dim; ++k) {
+      g.x[k] = x[k];
+      g.d[k] = (ns == 2 ? mesh->cells[g.right].x[k] : x[k]) - L.x[k];
+      nn += nrm[k] * nrm[k];
+    }
+    nn = std::sqrt(nn);
+    double dn = 0, d2 = 0, dl = 0;
+    for (int k = 0; k < dim; ++k) {
+      g.n[k] = nrm[k] / nn;
+      dn += g.n[k] * g.d[k];
+      d2 += g.d[k] * g.d[k];
+      dl += (x[k] - L.x[k]) * g.d[k];
+    }
+    if (dn < 0)
+      for (int k = 0; k < dim; ++k) g.n[k] = -g.n[k];
+    g.dist = std::sqrt(d2);
+    g.lambda = ns == 2 ? std::min(1.0, std::max(0.0, dl / d2)) : 1.0;
+    if (ns == 1) {
+      if (fromFile) {
+        for (size_t r = 0; r < labels.size() && g.region < 0; ++r) {
+          PetscInt v;
+          PetscCall(DMLabelGetValue(labels[r], f, &v));
+          if (v >= 0) g.region = (int)r;
+        }
+      } else PetscCall(BoxRegion(g.x, mesh->lower, mesh->upper, (int)dim, &g.region));
+      PetscCheck(g.region >= 0, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG,
+                 "Boundary face %" PetscInt_FMT " at (%g, %g, %g) belongs to no named boundary region; give every "
+                 "boundary a Gmsh physical name",
+                 f, g.x[0], g.x[1], g.x[2]);
+    }
+    const int id = (int)mesh->faces.size();
+    mesh->faces.push_back(g);
+    for (PetscInt s = 0; s < ns; ++s)
+      if (mesh->level[supp[s]] <= 1) mesh->cellFaces[supp[s]].push_back(id);
+  }
+  for (PetscInt c = 0; c < nCells; ++c) {
+    CellGeom &cg = mesh->cells[c];
+    for (int id : mesh->cellFaces[c]) {
+      const FaceGeom &g = mesh->faces[id];
+      double dk = 0;
+      for (int k = 0; k < dim; ++k) dk += (g.x[k] - cg.x[k]) * (g.x[k] - cg.x[k]);
+      const double dist = g.right >= 0 ? g.dist : std::sqrt(dk);
+      cg.sumArea += g.area;
+      cg.sumAreaOverDist += g.area / (g.right >= 0 ? dist : 2 * dist);
+    }
+  }
+  return 0;
+}
+
+} // namespace holdfast

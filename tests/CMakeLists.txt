@@ -1,0 +1,1 @@
+# Tests are added as they are written.
