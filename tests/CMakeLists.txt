@@ -1,1 +1,16 @@
-# Tests are added as they are written.
+# GoogleTest executables inside PETSc; verification tests also run on 2 MPI ranks.
+add_library(test_support STATIC support/Scene.cpp support/main.cpp)
+target_link_libraries(test_support PUBLIC holdfast_core GTest::gtest)
+
+function(holdfast_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE test_support)
+endfunction()
+
+holdfast_test(unit_closures unit/test_closures.cpp)
+add_test(NAME unit_closures COMMAND unit_closures)
+
+holdfast_test(verify_jacobian verification/test_jacobian.cpp)
+add_test(NAME jacobian_1rank COMMAND verify_jacobian WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+add_test(NAME jacobian_2ranks COMMAND ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe $<TARGET_FILE:verify_jacobian>
+         WORKING_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,18 @@
+#pragma once
+// Test support: run a scene given as an options string, on any communicator.
+#include "holdfast/Simulation.hpp"
+#include <memory>
+#include <string>
+
+namespace holdfast::test {
+
+// Replaces the options database with `options` and sets the scene up (and runs it when `run`).
+std::unique_ptr<Simulation> Scene(const std::string &options, bool run = true, MPI_Comm comm = PETSC_COMM_WORLD);
+
+// Observed order of convergence from errors on meshes refined by `ratio`.
+double Order(double coarse, double fine, double ratio = 2.0);
+
+// Last row of a series.csv column, read on every rank.
+double SeriesValue(const std::string &dir, const std::string &column, int row = -1);
+
+} // namespace holdfast::test

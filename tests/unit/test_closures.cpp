@@ -1,0 +1,112 @@
+// Closures and face-value schemes: exactness, bounds, and AD derivatives against finite differences.
+#include "models/flow/ConvectionScheme.hpp"
+#include "models/flow/ManufacturedSolution.hpp"
+#include "models/flow/MixtureProperties.hpp"
+#include "models/vof/HricFaceValue.hpp"
+#include <gtest/gtest.h>
+#include <random>
+
+using namespace holdfast;
+
+TEST(ConvectionScheme, EverySchemeIsExactForLinearDataOnUniformSpacing) {
+  // phi = 2 + 3x, cells at x = 0 and 1, face at 0.5: only UDS is not exact.
+  const double d[2] = {1.0, 0.0}, g[2] = {3.0, 0.0};
+  ConvectionScheme s;
+  for (auto kind : {ConvectionKind::Central, ConvectionKind::Quick}) {
+    s.kind = kind;
+    EXPECT_NEAR(s.faceValue(2.0, 5.0, g, g, d, 2, 0.5, true), 3.5, 1e-14);
+    EXPECT_NEAR(s.faceValue(2.0, 5.0, g, g, d, 2, 0.5, false), 3.5, 1e-14);
+  }
+  s.kind = ConvectionKind::Blended;
+  s.blending = 0.7;
+  EXPECT_NEAR(s.faceValue(2.0, 5.0, g, g, d, 2, 0.5, true), 2.0 + 0.7 * 1.5, 1e-14);
+  s.kind = ConvectionKind::Upwind;
+  EXPECT_EQ(s.faceValue(2.0, 5.0, g, g, d, 2, 0.5, false), 5.0);
+}
+
+TEST(HricFaceValue, IsBoundedBetweenDonorAndAcceptor) {
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> u01(0, 1), ug(-3, 3), uco(0, 1);
+  HricFaceValue h;
+  const double d[2] = {0.1, 0.02};
+  for (int i = 0; i < 20000; ++i) {
+    const double cD = u01(gen), cA = u01(gen), grad[2] = {ug(gen), ug(gen)};
+    const double cf = h.faceValue(cD, cA, grad, d, 2, 0.5, uco(gen));
+    ASSERT_GE(cf, std::min(cD, cA) - 1e-14);
+    ASSERT_LE(cf, std::max(cD, cA) + 1e-14);
+  }
+}
+
+TEST(HricFaceValue, CompressesASharpInterfaceAndFallsBackToUpwindAtHighCourant) {
+  HricFaceValue h;
+  // donor half full, upwind empty, acceptor full, interface normal along the face direction
+  const double d[2] = {1.0, 0.0}, grad[2] = {0.5, 0.0};
+  // c_U = cA - 2 grad.d = 0 -> normalised donor 0.5 -> bounded downwind gives the acceptor value
+  EXPECT_NEAR(h.faceValue(0.5, 1.0, grad, d, 2, 0.5, 0.1), 1.0, 1e-5);
+  EXPECT_NEAR(h.faceValue(0.5, 1.0, grad, d, 2, 0.5, 0.9), 0.5, 1e-12);
+}
+
+TEST(HricFaceValue, ADDerivativeMatchesFiniteDifferences) {
+  HricFaceValue h;
+  const double d[2] = {0.1, 0.03};
+  const double x[5] = {0.3, 0.8, 2.0, 1.1, 0.2}; // cD, cA, grad, courant: inside the 2 cD branch
+  ADReal v[5];
+  for (int k = 0; k < 5; ++k) v[k] = ADReal(5, k, x[k]);
+  const ADReal f = h.faceValue(v[0], v[1], &v[2], d, 2, 0.5, v[4]);
+  for (int k = 0; k < 5; ++k) {
+    double xp[5], xm[5];
+    std::copy(x, x + 5, xp);
+    std::copy(x, x + 5, xm);
+    const double e = 1e-6;
+    xp[k] += e;
+    xm[k] -= e;
+    const double fd = (h.faceValue(xp[0], xp[1], &xp[2], d, 2, 0.5, xp[4]) -
+                       h.faceValue(xm[0], xm[1], &xm[2], d, 2, 0.5, xm[4])) / (2 * e);
+    EXPECT_NEAR(f.dx(k), fd, 1e-7 * (1 + std::fabs(fd))) << "input " << k;
+  }
+}
+
+TEST(MixtureProperties, LinearRules) {
+  MixtureProperties m;
+  m.twoPhase = true;
+  EXPECT_DOUBLE_EQ(m.rho(1.0), 1000.0);
+  EXPECT_DOUBLE_EQ(m.rho(0.0), 1.2);
+  EXPECT_DOUBLE_EQ(m.mu(0.5), 0.5 * (1e-3 + 1e-5));
+  EXPECT_DOUBLE_EQ(m.drhodc(), 998.8);
+}
+
+TEST(ManufacturedSolution, SourceMatchesFiniteDifferencesOfTheExactFields) {
+  // Independent check of the nested-AD source: rebuild it from central differences.
+  ManufacturedSolution m;
+  m.active = m.unsteady = true;
+  m.viscosity = 0.1;
+  const double x0[2] = {0.31, 0.67}, t = 0.4, h = 1e-4;
+  auto vel = [&](double x, double y, double tt, int i) {
+    double xx[2] = {x, y}, u[3], p;
+    m.exact(xx, tt, 2, u, &p);
+    return i < 2 ? u[i] : p;
+  };
+  auto mu = [&](double x, double y) {
+    double xx[2] = {x, y};
+    return m.viscosityAt(xx);
+  };
+  double f[3];
+  m.momentumSource(x0, t, 2, f);
+  for (int i = 0; i < 2; ++i) {
+    const double X = x0[0], Y = x0[1];
+    auto d = [&](int comp, int dir, double x, double y) {
+      return dir == 0 ? (vel(x + h, y, t, comp) - vel(x - h, y, t, comp)) / (2 * h)
+                      : (vel(x, y + h, t, comp) - vel(x, y - h, t, comp)) / (2 * h);
+    };
+    const double dudt = (vel(X, Y, t + h, i) - vel(X, Y, t - h, i)) / (2 * h);
+    double conv = 0, diff = 0;
+    for (int j = 0; j < 2; ++j) {
+      conv += vel(X, Y, t, j) * d(i, j, X, Y) + vel(X, Y, t, i) * d(j, j, X, Y);
+      // d_j [mu (d_j u_i + d_i u_j)] by central differences of the flux
+      auto flux = [&](double x, double y) { return mu(x, y) * (d(i, j, x, y) + d(j, i, x, y)); };
+      diff += j == 0 ? (flux(X + h, Y) - flux(X - h, Y)) / (2 * h) : (flux(X, Y + h) - flux(X, Y - h)) / (2 * h);
+    }
+    const double expected = dudt + conv - diff + d(2, i, X, Y);
+    EXPECT_NEAR(f[i], expected, 1e-5 * (1 + std::fabs(expected)));
+  }
+}

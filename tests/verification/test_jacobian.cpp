@@ -1,0 +1,93 @@
+// The AD Jacobian is the derivative of the residual: J v against central differences of F along a
+// random direction v, on Cartesian and distorted meshes, single- and two-phase, on any rank count.
+#include "../support/Scene.hpp"
+#include <gtest/gtest.h>
+
+using namespace holdfast;
+
+namespace {
+
+double DirectionalError(Simulation &sim) {
+  TS ts = sim.ts();
+  Vec U = sim.solution(), Udot, V, Up, Um, Udp, Udm, Fp, Fm, Jv;
+  PetscReal t, dt;
+  TSGetTime(ts, &t);
+  TSGetTimeStep(ts, &dt);
+  const double shift = 1.0 / dt, eps = 1e-6;
+  VecDuplicate(U, &Udot);
+  VecDuplicate(U, &V);
+  VecDuplicate(U, &Up);
+  VecDuplicate(U, &Um);
+  VecDuplicate(U, &Udp);
+  VecDuplicate(U, &Udm);
+  VecDuplicate(U, &Fp);
+  VecDuplicate(U, &Fm);
+  VecDuplicate(U, &Jv);
+  PetscRandom rnd;
+  PetscRandomCreate(PETSC_COMM_WORLD, &rnd);
+  PetscRandomSetSeed(rnd, 12345);
+  PetscRandomSeed(rnd);
+  VecSetRandom(V, rnd);
+  VecSetRandom(Udot, rnd);
+  PetscRandomDestroy(&rnd);
+  Mat J;
+  TSGetIJacobian(ts, &J, NULL, NULL, NULL);
+  Simulation::IJacobian(ts, t, U, Udot, shift, J, J, &sim);
+  MatMult(J, V, Jv);
+  VecWAXPY(Up, eps, V, U);
+  VecWAXPY(Um, -eps, V, U);
+  VecWAXPY(Udp, shift * eps, V, Udot);
+  VecWAXPY(Udm, -shift * eps, V, Udot);
+  sim.evaluateResidual(t, dt, Up, Udp, Fp);
+  sim.evaluateResidual(t, dt, Um, Udm, Fm);
+  VecAXPY(Fp, -1.0, Fm);
+  VecScale(Fp, 1.0 / (2 * eps));
+  PetscReal nJv, nDiff;
+  VecNorm(Jv, NORM_2, &nJv);
+  VecAXPY(Fp, -1.0, Jv);
+  VecNorm(Fp, NORM_2, &nDiff);
+  for (Vec *v : {&Udot, &V, &Up, &Um, &Udp, &Udm, &Fp, &Fm, &Jv}) VecDestroy(v);
+  return nDiff / nJv;
+}
+
+const std::string kCavity = "-dm_plex_box_faces 12,10 -flow_density 1 -flow_viscosity 0.01 -bc_top_velocity 1,0 "
+                            "-holdfast_dt 0.2 -holdfast_time_end 0.6 -holdfast_output out/test_jacobian -pc_type lu ";
+const std::string kColumn = "-holdfast_physics free-surface -dm_plex_box_faces 12,8 -dm_plex_box_upper 0.285,0.171 "
+                            "-ic_water_box 0,0.057,0,0.114 -ic_velocity 0.05,0.02 -holdfast_dt 1e-3 -holdfast_time_end 0.004 "
+                            "-holdfast_output out/test_jacobian -pc_type lu ";
+
+} // namespace
+
+TEST(Jacobian, CavityEveryConvectionScheme) {
+  for (const char *scheme : {"uds", "cds", "blend", "quick"}) {
+    auto sim = test::Scene(kCavity + "-flow_convection " + scheme);
+    EXPECT_LT(DirectionalError(*sim), 1e-7) << scheme;
+  }
+}
+
+TEST(Jacobian, CavityDistortedMesh) {
+  auto sim = test::Scene(kCavity + "-holdfast_mesh_distortion 0.25 -flow_convection quick");
+  EXPECT_LT(DirectionalError(*sim), 1e-7);
+}
+
+TEST(Jacobian, FreeSurfaceUpwindAndHric) {
+  // HRIC and upwinding are piecewise smooth: away from their switches the derivative is exact too.
+  // (A central water fraction is unbounded, so the collapse is not run with it.) The initial drift
+  // keeps every face flux away from the switches.
+  for (const char *scheme : {"upwind", "hric"}) {
+    auto sim = test::Scene(kColumn + "-vof_scheme " + scheme);
+    const double e = DirectionalError(*sim);
+    PetscPrintf(PETSC_COMM_WORLD, "free surface, %s: relative error %g\n", scheme, e);
+    // Upwind is exact to round-off; HRIC's normalised-variable switches sit exactly at c = 0 and 1
+    // of the sharp initial interface, where a finite difference crosses them.
+    EXPECT_LT(e, std::string(scheme) == "upwind" ? 1e-7 : 1e-4) << scheme;
+  }
+}
+
+TEST(Jacobian, PressureOutletAndInlet) {
+  // Central convection: in a channel the cross-stream fluxes sit at the upwind switch (zero).
+  auto sim = test::Scene("-flow_convection cds -dm_plex_box_faces 12,6 -dm_plex_box_upper 2,1 -flow_density 1 -flow_viscosity 0.02 "
+                         "-bc_left_type inlet -bc_left_velocity 1,0 -bc_right_type outlet -holdfast_dt 0.1 "
+                         "-holdfast_time_end 0.3 -holdfast_output out/test_jacobian -pc_type lu");
+  EXPECT_LT(DirectionalError(*sim), 1e-7);
+}
