@@ -1,6 +1,7 @@
 # GoogleTest executables inside PETSc; verification tests also run on 2 MPI ranks.
 add_library(test_support STATIC support/Scene.cpp support/main.cpp)
 target_link_libraries(test_support PUBLIC holdfast_core GTest::gtest)
+target_compile_definitions(test_support PUBLIC HOLDFAST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 function(holdfast_test name)
   add_executable(${name} ${ARGN})
@@ -13,4 +14,12 @@ add_test(NAME unit_closures COMMAND unit_closures)
 holdfast_test(verify_jacobian verification/test_jacobian.cpp)
 add_test(NAME jacobian_1rank COMMAND verify_jacobian WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 add_test(NAME jacobian_2ranks COMMAND ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe $<TARGET_FILE:verify_jacobian>
+         WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+
+holdfast_test(verify_mms verification/test_mms.cpp)
+add_test(NAME mms COMMAND verify_mms WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+
+holdfast_test(verify_tank verification/test_tank.cpp)
+add_test(NAME tank_at_rest COMMAND verify_tank WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+add_test(NAME tank_at_rest_2ranks COMMAND ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe $<TARGET_FILE:verify_tank>
          WORKING_DIRECTORY ${CMAKE_BINARY_DIR})

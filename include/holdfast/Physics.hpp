@@ -45,6 +45,13 @@ public:
   virtual bool boundaryInGradient(int q, int region) const = 0;
   // Component whose equation is replaced by a gauge condition in one cell (-1: none).
   virtual int pinnedComponent() const { return -1; }
+  // Components that physically lie in [lower, upper] (e.g. a phase fraction): every Newton iterate is
+  // projected into these bounds, so no trial state has a negative density.
+  struct Bound {
+    int component;
+    double lower, upper;
+  };
+  virtual std::vector<Bound> bounds() const { return {}; }
   // Initial state of a cell.
   virtual void initialState(const CellGeom &cell, double *U) const = 0;
   // Exact solution at x, t when the scene has one (verification); false otherwise.

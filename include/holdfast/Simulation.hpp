@@ -49,6 +49,7 @@ private:
   PetscErrorCode writeSnapshot(double time);
   static PetscErrorCode Monitor(TS, PetscInt, PetscReal, Vec, void *);
   static PetscErrorCode PostStep(TS);
+  static PetscErrorCode ProjectIntoBounds(SNESLineSearch, Vec, Vec, PetscBool *, void *);
 
   MPI_Comm comm_ = MPI_COMM_NULL;
   RunOptions opt_;

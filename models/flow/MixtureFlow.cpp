@@ -35,6 +35,9 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, bool freeSur
                               kConvectionNames[convection], &convection, NULL));
   PetscCall(PetscOptionsReal("-flow_blending", "CDS weight of the blended convection scheme [-]", NULL,
                              m->convection_.blending, &m->convection_.blending, NULL));
+  PetscCall(PetscOptionsReal("-flow_upwind_smoothing",
+                             "Velocity width of the smoothed upwind switch, 0 for a hard switch [m/s]", NULL,
+                             m->upwind_.velocityScale, &m->upwind_.velocityScale, NULL));
   PetscCall(PetscOptionsBool("-flow_rhiechow_transient",
                              "Include rho/dt in the Rhie-Chow momentum coefficient (thesis: yes)", NULL,
                              rcTransient, &rcTransient, NULL));
@@ -73,6 +76,7 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, bool freeSur
              "Viscosities must be positive [Pa s]");
   PetscCheck(m->convection_.blending >= 0 && m->convection_.blending <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-flow_blending must lie in [0, 1], got %g", m->convection_.blending);
+  PetscCheck(m->upwind_.velocityScale >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-flow_upwind_smoothing must be >= 0");
   PetscCheck(m->fraction_.angleExponent >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-vof_hric_angle_exponent must be >= 0");
   PetscCheck(!freeSurface || nbox == 0 || nbox == 2 * dim, comm, PETSC_ERR_ARG_SIZ,

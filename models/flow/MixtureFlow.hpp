@@ -15,6 +15,7 @@
 #include "models/flow/ManufacturedSolution.hpp"
 #include "models/flow/MixtureProperties.hpp"
 #include "models/flow/RhieChowFlux.hpp"
+#include "models/flow/UpwindWeight.hpp"
 #include "models/vof/HricFaceValue.hpp"
 #include <memory>
 #include <petscsys.h>
@@ -40,6 +41,10 @@ public:
   // Initial state of a cell from the -ic_* options (or the manufactured solution at t = 0).
   void initialState(const CellGeom &cell, double *U) const override;
   bool exactSolution(const double *x, double t, double *U) const override;
+  std::vector<Bound> bounds() const override {
+    if (ic_ < 0) return {};
+    return {{ic_, 0.0, 1.0}};
+  }
   std::vector<Monitor> monitors() const override;
   void cellMonitors(const CellGeom &cell, const double *U, double *values) const override;
 
@@ -76,6 +81,7 @@ private:
   ConvectionScheme convection_;
   HricFaceValue fraction_;
   RhieChowFlux rhieChow_;
+  UpwindWeight upwind_;
   ManufacturedSolution mms_;
   double gravity_[3] = {0, 0, 0};
   bool pinPressure_ = false;

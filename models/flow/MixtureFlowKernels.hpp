@@ -80,19 +80,24 @@ void MixtureFlow::interiorFluxT(const FaceGeom &f, const CellGeom &cl, const Cel
     Bd += ((1.0 - lam) * QL[nc * dim + k] + lam * QR[nc * dim + k]) * dhat[k];
   }
   const S Fv = rhieChow_.flux(f.area, un, S((1.0 - lam) * DL + lam * DR), delta, Bd, dist);
-  const bool fromLeft = value(Fv) >= 0;
   F[ip_] = Fv;
+  // Donor weights of the left and right cell (smoothed upwind switch).
+  const S wL = upwind_.left(Fv, f.area), wR = 1.0 - wL;
+  const bool needL = value(wL) > 1e-15, needR = value(wR) > 1e-15;
   // Phase fraction: compressive face value; the same value sets the face density of the momentum
   // mass flux so that mass and momentum are transported consistently.
   S rhoConv = rhoF;
   if (ic_ >= 0) {
-    const S *gradD = fromLeft ? &QL[ic_ * dim] : &QR[ic_ * dim];
-    double dDA[3];
-    for (int k = 0; k < dim; ++k) dDA[k] = fromLeft ? d[k] : -d[k];
-    const double volD = fromLeft ? cl.volume : cr.volume;
-    const S courant = (fromLeft ? Fv : S(-Fv)) * (ctx.timeStep / volD);
-    const S cf = fraction_.faceValue(fromLeft ? cL : cR, fromLeft ? cR : cL, gradD, dDA, dim,
-                                     fromLeft ? lam : 1.0 - lam, courant);
+    double dLR[3], dRL[3];
+    for (int k = 0; k < dim; ++k) {
+      dLR[k] = d[k];
+      dRL[k] = -d[k];
+    }
+    const S absF = wL * Fv - wR * Fv; // smooth |F| for the Courant number
+    S cf = 0.0;
+    if (needL) cf += wL * fraction_.faceValue(cL, cR, &QL[ic_ * dim], dLR, dim, lam, S(absF * (ctx.timeStep / cl.volume)));
+    if (needR)
+      cf += wR * fraction_.faceValue(cR, cL, &QR[ic_ * dim], dRL, dim, 1.0 - lam, S(absF * (ctx.timeStep / cr.volume)));
     F[ic_] = cf * Fv;
     rhoConv = mix_.rho(cf);
   }
@@ -100,7 +105,9 @@ void MixtureFlow::interiorFluxT(const FaceGeom &f, const CellGeom &cl, const Cel
   // Momentum: convection and viscous stress mu (grad u + grad u^T).n with non-orthogonal correction.
   const S muF = viscosityAt(f.x, S((1.0 - lam) * cL + lam * cR));
   for (int i = 0; i < dim; ++i) {
-    const S ui = convection_.faceValue(UL[i], UR[i], &QL[i * dim], &QR[i * dim], d, dim, lam, fromLeft);
+    S ui = 0.0;
+    if (needL) ui += wL * convection_.faceValue(UL[i], UR[i], &QL[i * dim], &QR[i * dim], d, dim, lam, true);
+    if (needR) ui += wR * convection_.faceValue(UL[i], UR[i], &QL[i * dim], &QR[i * dim], d, dim, lam, false);
     S normalGrad = (UR[i] - UL[i]) / (dist * dn), transposed = 0.0;
     for (int k = 0; k < dim; ++k) {
       const S gik = (1.0 - lam) * QL[i * dim + k] + lam * QR[i * dim + k];
@@ -144,9 +151,13 @@ void MixtureFlow::boundaryFluxT(const FaceGeom &f, const CellGeom &c, const S *U
     F[ic_] = cf * Fv;
     rhoConv = mix_.rho(cf);
   }
+  // Viscous stress: normal derivative from the face value, transposed part from the cell gradient.
   const S mu = viscosityAt(f.x, cP);
-  for (int i = 0; i < dim; ++i)
-    F[i] = rhoConv * Fv * (outflow ? UP[i] : UB[i]) - f.area * mu * (UB[i] - UP[i]) / dperp;
+  for (int i = 0; i < dim; ++i) {
+    S transposed = 0.0;
+    for (int k = 0; k < dim; ++k) transposed += QP[k * dim + i] * n[k];
+    F[i] = rhoConv * Fv * (outflow ? UP[i] : UB[i]) - f.area * mu * ((UB[i] - UP[i]) / dperp + transposed);
+  }
 }
 
 template <class S>

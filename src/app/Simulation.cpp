@@ -102,6 +102,40 @@ PetscErrorCode Simulation::setUpSolver() {
   PetscCall(TSGetAdapt(ts_, &adapt));
   PetscCall(TSAdaptSetType(adapt, TSADAPTNONE));
   PetscCall(TSSetFromOptions(ts_));
+  if (!physics_->bounds().empty()) {
+    SNES snes;
+    SNESLineSearch ls;
+    PetscCall(TSGetSNES(ts_, &snes));
+    PetscCall(SNESGetLineSearch(snes, &ls));
+    PetscCall(SNESLineSearchSetPreCheck(ls, ProjectIntoBounds, this));
+  }
+  return 0;
+}
+
+// The next iterate is X - lambda Y; clip Y so that X - Y (and so every lambda in (0, 1]) stays within
+// the physical bounds of the bounded components.
+PetscErrorCode Simulation::ProjectIntoBounds(SNESLineSearch, Vec X, Vec Y, PetscBool *changed, void *ctx) {
+  auto *sim = static_cast<Simulation *>(ctx);
+  const std::vector<Physics::Bound> bounds = sim->physics_->bounds();
+  const PetscScalar *x;
+  PetscScalar *y;
+  PetscCall(VecGetArrayRead(X, &x));
+  PetscCall(VecGetArray(Y, &y));
+  *changed = PETSC_FALSE;
+  for (PetscInt c = 0; c < sim->mesh_.numCells; ++c) {
+    const PetscInt o = sim->assembler_->ownedIndex(c);
+    if (o < 0) continue;
+    for (const auto &b : bounds) {
+      const PetscInt i = o + b.component;
+      const double next = x[i] - y[i], clipped = std::min(b.upper, std::max(b.lower, next));
+      if (clipped != next) {
+        y[i] = x[i] - clipped;
+        *changed = PETSC_TRUE;
+      }
+    }
+  }
+  PetscCall(VecRestoreArray(Y, &y));
+  PetscCall(VecRestoreArrayRead(X, &x));
   return 0;
 }
 

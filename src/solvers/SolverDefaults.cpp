@@ -1,4 +1,5 @@
 #include "holdfast/SolverDefaults.hpp"
+#include <string>
 
 namespace holdfast {
 
@@ -15,6 +16,8 @@ PetscErrorCode SetSolverDefaults(const Layout &layout) {
   PetscCall(SetDefault("-snes_type", "newtonls"));
   PetscCall(SetDefault("-ksp_type", "fgmres"));
   PetscCall(SetDefault("-ksp_rtol", "1e-6"));
+  PetscCall(SetDefault("-ksp_max_it", "300")); // a stalled linear solve fails the step fast
+  PetscCall(SetDefault("-ksp_gmres_restart", "100"));
   PetscBool pcSet;
   PetscCall(PetscOptionsHasName(NULL, NULL, "-pc_type", &pcSet));
   if (pcSet) return 0;
@@ -25,19 +28,17 @@ PetscErrorCode SetSolverDefaults(const Layout &layout) {
   PetscCall(SetDefault("-pc_fieldsplit_type", "schur"));
   PetscCall(SetDefault("-pc_fieldsplit_schur_fact_type", "lower"));
   PetscCall(SetDefault("-pc_fieldsplit_schur_precondition", "selfp"));
-  if (layout.fields.size() == 2) {
-    PetscCall(SetDefault("-fieldsplit_velocity_ksp_type", "preonly"));
-    PetscCall(SetDefault("-fieldsplit_velocity_pc_type", "hypre"));
-    PetscCall(SetDefault("-fieldsplit_pressure_ksp_type", "preonly"));
-    PetscCall(SetDefault("-fieldsplit_pressure_pc_type", "hypre"));
-  } else {
+  // A split of one field keeps the field's name (-fieldsplit_pressure_); the velocity+water split is "0".
+  const char *momentum = layout.fields.size() == 2 ? "-fieldsplit_velocity_" : "-fieldsplit_0_";
+  if (layout.fields.size() > 2) {
     PetscCall(SetDefault("-pc_fieldsplit_0_fields", "0,2"));
     PetscCall(SetDefault("-pc_fieldsplit_1_fields", "1"));
-    PetscCall(SetDefault("-fieldsplit_0_ksp_type", "preonly"));
-    PetscCall(SetDefault("-fieldsplit_0_pc_type", "bjacobi"));
-    PetscCall(SetDefault("-fieldsplit_1_ksp_type", "preonly"));
-    PetscCall(SetDefault("-fieldsplit_1_pc_type", "hypre"));
   }
+  const std::string m(momentum);
+  PetscCall(SetDefault((m + "ksp_type").c_str(), "preonly"));
+  PetscCall(SetDefault((m + "pc_type").c_str(), layout.fields.size() == 2 ? "hypre" : "bjacobi"));
+  PetscCall(SetDefault("-fieldsplit_pressure_ksp_type", "preonly"));
+  PetscCall(SetDefault("-fieldsplit_pressure_pc_type", "hypre"));
   return 0;
 }
 

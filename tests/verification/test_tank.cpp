@@ -1,0 +1,57 @@
+// Water/air tank at rest: the balanced force keeps it at rest to solver tolerance
+// (max |v| < 1e-8 m/s after 100 steps of 1e-2 s), the pressure hydrostatic to 1e-6 relative and
+// the water fraction unchanged to 1e-12.
+#include "../support/Scene.hpp"
+#include <gtest/gtest.h>
+
+using namespace holdfast;
+
+TEST(Tank, StaysAtRestHydrostatically) {
+  auto sim = test::Scene("-holdfast_physics free-surface -dm_plex_box_faces 20,20 -ic_water_box 0,1,0,0.5 "
+                         "-holdfast_dt 1e-2 -holdfast_time_end 1 -holdfast_output out/test_tank -ic_hydrostatic 0 "
+                         "-snes_atol 1e-12 -snes_rtol 1e-14 -ksp_rtol 1e-14 -ksp_atol 1e-16");
+  Mesh &mesh = sim->mesh();
+  Assembler &as = sim->assembler();
+  const double g = 9.81, rw = 1000, ra = 1.2, h = 0.5, H = 1.0;
+  auto exact = [&](double y) { return y < h ? rw * g * (h - y) + ra * g * (H - h) : ra * g * (H - y); };
+  // gauge: the pinned cell (nearest the origin) holds p = 0
+  double yPin = 1e300, pmax = 0, dev = 0, vmax = 0, dc = 0;
+  const PetscScalar *u;
+  VecGetArrayRead(sim->solution(), &u);
+  double localMin[2] = {1e300, 0};
+  for (PetscInt c = 0; c < mesh.numCells; ++c) {
+    if (as.ownedIndex(c) < 0) continue;
+    const double r2 = mesh.cells[c].x[0] * mesh.cells[c].x[0] + mesh.cells[c].x[1] * mesh.cells[c].x[1];
+    if (r2 < localMin[0]) {
+      localMin[0] = r2;
+      localMin[1] = mesh.cells[c].x[1];
+    }
+  }
+  struct {
+    double d;
+    int r;
+  } in = {localMin[0], 0}, out;
+  MPI_Comm_rank(PETSC_COMM_WORLD, &in.r);
+  MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MINLOC, PETSC_COMM_WORLD);
+  yPin = localMin[1];
+  MPI_Bcast(&yPin, 1, MPI_DOUBLE, out.r, PETSC_COMM_WORLD);
+  for (PetscInt c = 0; c < mesh.numCells; ++c) {
+    const PetscInt o = as.ownedIndex(c);
+    if (o < 0) continue;
+    const double y = mesh.cells[c].x[1];
+    const double pe = exact(y) - exact(yPin);
+    pmax = std::max(pmax, std::fabs(pe));
+    dev = std::max(dev, std::fabs(u[o + 2] - pe));
+    vmax = std::max(vmax, std::hypot(u[o], u[o + 1]));
+    dc = std::max(dc, std::fabs(u[o + 3] - (y < h ? 1.0 : 0.0)));
+  }
+  VecRestoreArrayRead(sim->solution(), &u);
+  double loc[4] = {pmax, dev, vmax, dc}, glob[4];
+  MPI_Allreduce(loc, glob, 4, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
+  PetscPrintf(PETSC_COMM_WORLD, "tank: max|v| %.3e m/s, pressure deviation %.3e relative, fraction change %.3e\n",
+              glob[2], glob[1] / glob[0], glob[3]);
+  EXPECT_LT(glob[2], 1e-8);
+  EXPECT_LT(glob[1] / glob[0], 1e-6);
+  EXPECT_LT(glob[3], 1e-12);
+  EXPECT_EQ(test::SeriesValue("out/test_tank", "step"), 100);
+}
