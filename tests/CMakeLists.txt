@@ -23,3 +23,11 @@ holdfast_test(verify_tank verification/test_tank.cpp)
 add_test(NAME tank_at_rest COMMAND verify_tank WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 add_test(NAME tank_at_rest_2ranks COMMAND ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe $<TARGET_FILE:verify_tank>
          WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+
+holdfast_test(verify_dambreak verification/test_dambreak.cpp)
+add_test(NAME dambreak COMMAND verify_dambreak WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+add_test(NAME dambreak_2ranks COMMAND ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe $<TARGET_FILE:verify_dambreak>
+         --gtest_filter=*TwoRanks* WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+
+add_test(NAME cli COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py $<TARGET_FILE:holdfast>
+         WORKING_DIRECTORY ${CMAKE_BINARY_DIR})

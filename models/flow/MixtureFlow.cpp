@@ -51,7 +51,7 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, bool freeSur
   PetscCall(PetscOptionsRealArray("-ic_velocity", "Initial velocity [m/s]", NULL, m->icVelocity_, &nvel, NULL));
   PetscCall(PetscOptionsBool("-ic_hydrostatic", "Start from the hydrostatic pressure of the initial fluid", NULL,
                              hydro, &hydro, NULL));
-  if (freeSurface) {
+  { // listed by -help whatever the physics; used with a free surface
     PetscCall(PetscOptionsReal("-vof_density_water", "Density of water [kg/m^3]", NULL, mix.densityWater,
                                &mix.densityWater, NULL));
     PetscCall(PetscOptionsReal("-vof_density_air", "Density of air [kg/m^3]", NULL, mix.densityAir,
@@ -94,7 +94,29 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, bool freeSur
     PetscCheck(m->mms_.viscosity > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-mms_viscosity must be positive");
   }
 
-  // Boundary conditions, one set of options per mesh region.
+  // Boundary conditions, one set of options per mesh region; a -bc_<name>_* option naming no region
+  // is an error (a typo would otherwise leave a wall where an inlet was meant).
+  {
+    char *all;
+    PetscCall(PetscOptionsGetAll(NULL, &all));
+    std::string known;
+    for (const std::string &r : regions) known += " " + r;
+    const std::string opts(all);
+    PetscCall(PetscFree(all));
+    for (size_t pos = opts.find("-bc_"); pos != std::string::npos; pos = opts.find("-bc_", pos + 1)) {
+      if (pos > 0 && opts[pos - 1] != ' ') continue;
+      const size_t end = opts.find(' ', pos);
+      const std::string name = opts.substr(pos + 4, (end == std::string::npos ? opts.size() : end) - pos - 4);
+      bool found = false;
+      for (const std::string &r : regions)
+        for (const char *suffix : {"_type", "_velocity", "_pressure", "_water"})
+          found = found || name == r + suffix;
+      PetscCheck(found, comm, PETSC_ERR_ARG_WRONG,
+                 "Option -bc_%s names no boundary region of this mesh; regions:%s (options -bc_<region>_type, "
+                 "_velocity, _pressure, _water)",
+                 name.c_str(), known.c_str());
+    }
+  }
   bool anyPressure = false;
   for (const std::string &r : regions) {
     BoundaryCondition bc;
@@ -106,7 +128,8 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, bool freeSur
     std::snprintf(opt[1], sizeof opt[1], "-bc_%s_velocity", r.c_str());
     std::snprintf(opt[2], sizeof opt[2], "-bc_%s_pressure", r.c_str());
     std::snprintf(opt[3], sizeof opt[3], "-bc_%s_water", r.c_str());
-    PetscOptionsBegin(comm, NULL, "Boundary conditions", "holdfast");
+    const std::string title = "Boundary conditions of region " + r;
+    PetscOptionsBegin(comm, NULL, title.c_str(), "holdfast");
     PetscCall(PetscOptionsEList(opt[0], "Boundary condition of this region", NULL, kBoundaryKindNames, 5,
                                 kBoundaryKindNames[kind], &kind, NULL));
     PetscCall(PetscOptionsRealArray(opt[1], "Wall or inlet velocity [m/s]", NULL, bc.velocity, &nv, NULL));

@@ -254,10 +254,14 @@ PetscErrorCode Simulation::errors(double time, std::vector<double> *err) {
 PetscErrorCode Simulation::PostStep(TS ts) {
   Simulation *sim;
   PetscCall(TSGetApplicationContext(ts, &sim));
-  if (sim->opt_.cflMax <= 0) return 0;
-  // Cell Courant number |u| dt sum(A)/(2V); the next step aims at cflMax, growing at most 20 %.
   PetscReal dt;
   PetscCall(TSGetTimeStep(ts, &dt));
+  if (sim->opt_.cflMax <= 0) {
+    // Fixed step: after a rejected (halved) step, grow back to the requested step by 20 % a step.
+    PetscCall(TSSetTimeStep(ts, std::min(sim->opt_.timeStep, 1.2 * dt)));
+    return 0;
+  }
+  // Cell Courant number |u| dt sum(A)/(2V); the next step aims at cflMax, growing at most 20 %.
   Vec U;
   PetscCall(TSGetSolution(ts, &U));
   const PetscScalar *u;

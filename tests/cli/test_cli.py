@@ -1,0 +1,65 @@
+#!/usr/bin/python3
+"""Command-line behaviour of the holdfast executable: bad input gives one clear message and a non-zero
+exit without output files; -help lists options with units; -snes_test_jacobian agrees; the
+matrix-free and coloured finite-difference Jacobians run. Prints 'N passed, N failed'."""
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+exe = sys.argv[1]
+work = os.path.abspath("out/test_cli")
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+os.environ.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+cavity = "-dm_plex_box_faces 8,8 -flow_density 1 -flow_viscosity 0.01 -bc_top_velocity 1,0 -holdfast_quiet".split()
+passed = failed = 0
+
+
+def run(args, out="run"):
+    p = subprocess.run([exe, *args, "-holdfast_output", os.path.join(work, out)], capture_output=True, text=True,
+                       errors="replace", timeout=300)
+    return p.returncode, p.stdout + p.stderr
+
+
+def check(name, ok, detail=""):
+    global passed, failed
+    print(("PASS " if ok else "FAIL ") + name + ("" if ok else "\n" + detail[-2000:]))
+    passed, failed = passed + ok, failed + (not ok)
+
+
+bad = [
+    ("unknown physics", ["-holdfast_physics", "lava"], r"lava.*navier-stokes|navier-stokes.*lava"),
+    ("missing mesh file", ["-dm_plex_filename", "/nonexistent/tank.msh"], r"does not exist"),
+    ("unknown boundary condition", ["-bc_top_type", "teleport"], r"teleport.*wall|wall.*teleport"),
+    ("unknown boundary region", ["-bc_ceiling_type", "wall"], r"names no boundary region.*top"),
+    ("negative density", ["-flow_density", "-1"], r"Densities must be positive"),
+    ("water fraction out of range", ["-holdfast_physics", "free-surface", "-bc_top_water", "2"], r"must lie in \[0, 1\]"),
+    ("non-positive time step", ["-holdfast_dt", "0"], r"-holdfast_dt must be positive"),
+]
+for name, args, pattern in bad:
+    out = "bad_" + re.sub(r"\W", "_", name)
+    code, text = run(cavity + args, out)
+    check(f"bad input, {name}: non-zero exit, clear message, no output",
+          code != 0 and re.search(pattern, text, re.S) is not None and not os.path.exists(os.path.join(work, out)),
+          text)
+
+code, text = run(["-help"] + cavity)
+check("-help lists holdfast options with units",
+      code == 0 and "-holdfast_time_end" in text and "[s]" in text and "-bc_top_type" in text and "[Pa s]" in text and "-vof_scheme" in text, text)
+
+# A drifting initial state keeps every face flux away from the upwind switch.
+code, text = run(cavity + "-ic_velocity 0.1,0.05 -holdfast_dt 0.1 -holdfast_time_end 0.3 -pc_type lu "
+                          "-snes_test_jacobian".split())
+ratios = [float(v) for v in re.findall(r"\|\|J - Jfd\|\|_F/\|\|J\|\|_F = ([0-9.eE+-]+)", text)]
+check(f"-snes_test_jacobian agrees (max ratio {max(ratios) if ratios else float('nan'):.2e})",
+      code == 0 and ratios and max(ratios) < 1e-6, text)
+
+for flag in (["-snes_mf_operator"], ["-snes_fd_color"]):
+    code, text = run(cavity + "-holdfast_dt 0.1 -holdfast_time_end 0.3 -pc_type lu".split() + flag +
+                     ["-snes_converged_reason"])
+    check(f"{flag[0]} runs and converges", code == 0 and "DIVERGED" not in text and "CONVERGED" in text, text)
+
+print(f"{passed} passed, {failed} failed")
+sys.exit(1 if failed else 0)

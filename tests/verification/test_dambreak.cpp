@@ -1,0 +1,83 @@
+// Collapse of a water column (a = 0.057 m): water volume conserved to 1e-10 relative per step, the
+// fraction within [0, 1], the surge front advancing; and on 2 ranks the same run as on 1 rank.
+#include "../support/Scene.hpp"
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sstream>
+
+using namespace holdfast;
+
+namespace {
+
+const std::string kColumn = "-holdfast_physics free-surface -dm_plex_box_faces 30,18 -dm_plex_box_upper 0.285,0.171 "
+                            "-ic_water_box 0,0.057,0,0.114 -snes_rtol 1e-10 -snes_atol 1e-10 ";
+
+std::vector<std::vector<double>> Series(const std::string &dir) {
+  std::ifstream in(dir + "/series.csv");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> r;
+    std::stringstream ls(line);
+    for (std::string s; std::getline(ls, s, ',');) r.push_back(std::stod(s));
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+} // namespace
+
+TEST(DamBreak, ConservesWaterKeepsBoundsAndAdvances) {
+  auto sim = test::Scene(kColumn + "-holdfast_dt 1e-4 -holdfast_cfl_max 1 -holdfast_time_end 0.1 "
+                                   "-holdfast_output out/test_dambreak");
+  // columns: step,time,dt,newton,krylov,rejected,wall,KE,max_speed,water,air,min_water,max_water,front
+  auto rows = Series("out/test_dambreak");
+  ASSERT_GT(rows.size(), 10u);
+  const double v0 = rows[0][9];
+  double worstStep = 0, minc = 1, maxc = 0;
+  for (size_t i = 1; i < rows.size(); ++i) {
+    worstStep = std::max(worstStep, std::fabs(rows[i][9] - rows[i - 1][9]) / v0);
+    minc = std::min(minc, rows[i][11]);
+    maxc = std::max(maxc, rows[i][12]);
+  }
+  const double front = rows.back()[13];
+  PetscPrintf(PETSC_COMM_WORLD, "dam break: %zu steps, worst water-volume change per step %.2e, c in [%.2e, %.6f], "
+                                "front at t = 0.1 s: %.4f m = %.2f a\n",
+              rows.size() - 1, worstStep, minc, maxc, front, front / 0.057);
+  EXPECT_LT(worstStep, 1e-10);
+  EXPECT_LT(std::fabs(rows.back()[9] - v0) / v0, 1e-10);
+  EXPECT_GE(minc, -1e-15);
+  EXPECT_LE(maxc, 1.0 + 1e-15);
+  // The front has left the column (x = a) and not yet reached the far wall (5a).
+  EXPECT_GT(front, 1.5 * 0.057);
+  EXPECT_LT(front, 5 * 0.057);
+  for (size_t i = 1; i < rows.size(); ++i) EXPECT_GE(rows[i][13], rows[i - 1][13] - 1e-12) << "front receded";
+}
+
+TEST(DamBreak, TwoRanksAgreeWithOne) {
+  PetscMPIInt size, rank;
+  MPI_Comm_size(PETSC_COMM_WORLD, &size);
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  if (size < 2) GTEST_SKIP() << "run on 2 ranks (ctest dambreak_2ranks)";
+  // Fixed step and a direct solver: the two runs then differ only by the Newton tolerance.
+  const std::string opts = kColumn + "-holdfast_dt 5e-4 -holdfast_time_end 0.015 -pc_type lu "
+                                     "-pc_factor_mat_solver_type mumps -snes_rtol 1e-10 -snes_atol 1e-10 ";
+  auto par = test::Scene(opts + "-holdfast_output out/test_dambreak_np");
+  std::vector<double> mpar;
+  par->monitorValues(par->solution(), &mpar);
+  int ok = 1;
+  if (!rank) {
+    auto ser = test::Scene(opts + "-holdfast_output out/test_dambreak_np1", true, PETSC_COMM_SELF);
+    std::vector<double> mser;
+    ser->monitorValues(ser->solution(), &mser);
+    const char *names[] = {"kinetic energy", "max speed", "water", "air", "min c", "max c", "front"};
+    for (size_t m = 0; m < mser.size(); ++m) {
+      const double rel = std::fabs(mpar[m] - mser[m]) / std::max(1e-12, std::fabs(mser[m]));
+      printf("1 vs %d ranks, %s: %.10g vs %.10g (rel %.1e)\n", size, names[m], mser[m], mpar[m], rel);
+      if (m != 4 && rel > 1e-6) ok = 0;
+    }
+  }
+  MPI_Bcast(&ok, 1, MPI_INT, 0, PETSC_COMM_WORLD);
+  EXPECT_TRUE(ok);
+}
