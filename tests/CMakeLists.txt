@@ -31,3 +31,5 @@ add_test(NAME dambreak_2ranks COMMAND ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe
 
 add_test(NAME cli COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py $<TARGET_FILE:holdfast>
          WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+add_test(NAME cavity_ghia COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cavity.py
+         $<TARGET_FILE:holdfast> ${CMAKE_SOURCE_DIR} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})

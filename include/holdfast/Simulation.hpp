@@ -61,6 +61,7 @@ private:
   Mat J_ = nullptr;
   FILE *csv_ = nullptr;
   int snapshot_ = 0;
+  std::vector<std::pair<int, double>> snapshots_; // (index, time) of the snapshots written
   double nextOutput_ = 0, wallStart_ = 0, lastWall_ = 0;
   PetscInt lastNewton_ = 0, lastKrylov_ = 0, rejected_ = 0;
 };

@@ -1,5 +1,6 @@
 #include "holdfast/Simulation.hpp"
 #include "holdfast/Output.hpp"
+#include "holdfast/Xdmf.hpp"
 #include "holdfast/SolverDefaults.hpp"
 #include "models/Registry.hpp"
 #include <cmath>
@@ -334,8 +335,10 @@ PetscErrorCode Simulation::Monitor(TS ts, PetscInt step, PetscReal time, Vec U, 
   sim->lastWall_ = now;
   const bool last = time >= sim->opt_.timeEnd * (1 - 1e-12);
   if (step == 0 || (sim->opt_.outputInterval > 0 && time >= sim->nextOutput_ - 1e-12 * sim->opt_.timeEnd) || last) {
-    PetscCall(WriteSnapshot(sim->mesh_, *sim->physics_, *sim->assembler_, U, time, sim->snapshot_++,
+    PetscCall(WriteSnapshot(sim->mesh_, *sim->physics_, *sim->assembler_, U, time, sim->snapshot_,
                             sim->opt_.outputDir));
+    sim->snapshots_.push_back({sim->snapshot_++, time});
+    if (!rank) PetscCall(WriteXdmf(sim->opt_.outputDir, sim->snapshots_, sim->mesh_.dim));
     while (sim->opt_.outputInterval > 0 && sim->nextOutput_ <= time + 1e-12 * sim->opt_.timeEnd)
       sim->nextOutput_ += sim->opt_.outputInterval;
   }

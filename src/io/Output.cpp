@@ -1,5 +1,6 @@
 #include "holdfast/Output.hpp"
 #include <cstdio>
+#include <petscviewerhdf5.h>
 #include <vector>
 
 namespace holdfast {
@@ -51,6 +52,23 @@ PetscErrorCode WriteSnapshot(const Mesh &mesh, const Physics &physics, const Ass
     }
     fclose(fp);
   }
+  // HDF5 for ParaView: topology, geometry and the cell fields of the state (one file per snapshot,
+  // XDMF written by scripts/xdmf).
+  char h5[PETSC_MAX_PATH_LEN];
+  std::snprintf(h5, sizeof h5, "%s/state.%04d.h5", dir.c_str(), index);
+  PetscViewer viewer;
+  PetscCall(PetscViewerHDF5Open(comm, h5, FILE_MODE_WRITE, &viewer));
+  PetscCall(PetscViewerPushFormat(viewer, PETSC_VIEWER_HDF5_VIZ));
+  PetscCall(DMView(mesh.dm, viewer));
+  // One snapshot per file: no time dimension (TS sets the DM's output sequence to the step number).
+  PetscInt seq;
+  PetscReal seqTime;
+  PetscCall(DMGetOutputSequenceNumber(mesh.dm, &seq, &seqTime));
+  PetscCall(DMSetOutputSequenceNumber(mesh.dm, -1, 0.0));
+  PetscCall(VecView(U, viewer));
+  PetscCall(DMSetOutputSequenceNumber(mesh.dm, seq, seqTime));
+  PetscCall(PetscViewerPopFormat(viewer));
+  PetscCall(PetscViewerDestroy(&viewer));
   return 0;
 }
 
