@@ -33,3 +33,5 @@ add_test(NAME cli COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_
          WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 add_test(NAME cavity_ghia COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cavity.py
          $<TARGET_FILE:holdfast> ${CMAKE_SOURCE_DIR} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+add_test(NAME dambreak_3d_2ranks COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_dambreak3d.py
+         $<TARGET_FILE:holdfast> ${CMAKE_SOURCE_DIR} ${MPIEXEC_EXECUTABLE} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -12,8 +12,12 @@ namespace holdfast {
 constexpr int kMaxDerivatives = 64;
 using ADReal = Sacado::Fad::SLFad<double, kMaxDerivatives>;
 
-inline double value(double x) { return x; }
-inline double value(const ADReal &x) { return x.val(); }
+inline double value(double x) {
+  return x;
+}
+inline double value(const ADReal &x) {
+  return x.val();
+}
 
 // |x| smoothed near zero so that its derivative exists everywhere.
 template <class S> S smoothAbs(const S &x, double eps) {

@@ -18,9 +18,10 @@ public:
   Assembler(Mesh &mesh, Physics &physics);
   PetscErrorCode setUp();
   // U: local (ghosted) state array; Udot and F: arrays of global vectors (owned cells only).
-  PetscErrorCode residual(const StepContext &ctx, const PetscScalar *U, const PetscScalar *Udot, PetscScalar *F);
-  PetscErrorCode jacobian(const StepContext &ctx, PetscReal shift, const PetscScalar *U, const PetscScalar *Udot,
-                          Mat J);
+  PetscErrorCode residual(const StepContext &ctx, const PetscScalar *U, const PetscScalar *Udot,
+                          PetscScalar *F);
+  PetscErrorCode jacobian(const StepContext &ctx, PetscReal shift, const PetscScalar *U,
+                          const PetscScalar *Udot, Mat J);
   PetscErrorCode createMatrix(Mat *J);
 
   PetscInt ownedIndex(PetscInt cell) const { return ownedIndex_[cell]; } // into a global vector array

@@ -6,8 +6,8 @@
 namespace holdfast {
 
 struct CellGeom {
-  double x[3] = {0, 0, 0}; // centroid [m]
-  double volume = 0;       // [m^3] (m^2 in 2D)
+  double x[3] = {0, 0, 0};    // centroid [m]
+  double volume = 0;          // [m^3] (m^2 in 2D)
   double sumAreaOverDist = 0; // sum_f A_f / |d_f| over all faces [m] (2D: dimensionless)
   double sumArea = 0;         // sum_f A_f [m^2]
 };

@@ -12,13 +12,13 @@ namespace holdfast {
 struct Mesh {
   DM dm = nullptr;
   int dim = 2;
-  PetscInt numCells = 0;                   // local cells, owned and ghost
+  PetscInt numCells = 0; // local cells, owned and ghost
   PetscInt numOwned = 0, numGlobalCells = 0;
   std::vector<CellGeom> cells;
-  std::vector<FaceGeom> faces;             // faces touching an owned cell or a first-ring ghost
-  std::vector<std::vector<int>> cellFaces; // indices into faces, per cell (level <= 1 only)
-  std::vector<int> level;                  // 0 owned, 1 face neighbour of an owned cell, 2 beyond
-  std::vector<std::string> regions;        // boundary regions, identical on every rank
+  std::vector<FaceGeom> faces;                       // faces touching an owned cell or a first-ring ghost
+  std::vector<std::vector<int>> cellFaces;           // indices into faces, per cell (level <= 1 only)
+  std::vector<int> level;                            // 0 owned, 1 face neighbour of an owned cell, 2 beyond
+  std::vector<std::string> regions;                  // boundary regions, identical on every rank
   double lower[3] = {0, 0, 0}, upper[3] = {0, 0, 0}; // bounding box [m]
 
   ~Mesh();

@@ -23,16 +23,16 @@ struct StepContext {
 };
 
 // Signatures shared by both scalar types; see MixtureFlow for what each one means.
-#define HOLDFAST_PHYSICS_KERNELS(S, SPEC)                                                                \
-  virtual void faceDifferences(const FaceGeom &, const S *UL, const S *UR, S *delta) const SPEC;        \
-  virtual void boundaryDifferences(const FaceGeom &, const CellGeom &, const S *UP, const StepContext &, \
-                                   S *delta) const SPEC;                                                 \
-  virtual void interiorFlux(const FaceGeom &, const CellGeom &, const CellGeom &, const S *UL,           \
-                            const S *UR, const S *QL, const S *QR, const StepContext &, S *F) const SPEC; \
-  virtual void boundaryFlux(const FaceGeom &, const CellGeom &, const S *UP, const S *QP,                \
-                            const StepContext &, S *F) const SPEC;                                       \
-  virtual void cellResidual(const CellGeom &, const S *U, const S *Udot, const S *Q, const StepContext &, \
-                            S *R) const SPEC;                                                            \
+#define HOLDFAST_PHYSICS_KERNELS(S, SPEC)                                                                    \
+  virtual void faceDifferences(const FaceGeom &, const S *UL, const S *UR, S *delta) const SPEC;             \
+  virtual void boundaryDifferences(const FaceGeom &, const CellGeom &, const S *UP, const StepContext &,     \
+                                   S *delta) const SPEC;                                                     \
+  virtual void interiorFlux(const FaceGeom &, const CellGeom &, const CellGeom &, const S *UL, const S *UR,  \
+                            const S *QL, const S *QR, const StepContext &, S *F) const SPEC;                 \
+  virtual void boundaryFlux(const FaceGeom &, const CellGeom &, const S *UP, const S *QP,                    \
+                            const StepContext &, S *F) const SPEC;                                           \
+  virtual void cellResidual(const CellGeom &, const S *U, const S *Udot, const S *Q, const StepContext &,    \
+                            S *R) const SPEC;                                                                \
   virtual void pinResidual(const CellGeom &, const S *U, const StepContext &, S *R) const SPEC;
 
 class Physics {
@@ -69,28 +69,28 @@ template <class Derived> class PhysicsT : public Physics {
   const Derived &self() const { return static_cast<const Derived &>(*this); }
 
 public:
-#define HOLDFAST_FORWARD(S)                                                                              \
-  void faceDifferences(const FaceGeom &f, const S *UL, const S *UR, S *delta) const override {          \
-    self().template faceDifferencesT<S>(f, UL, UR, delta);                                               \
-  }                                                                                                      \
-  void boundaryDifferences(const FaceGeom &f, const CellGeom &c, const S *UP, const StepContext &ctx,    \
-                           S *delta) const override {                                                    \
-    self().template boundaryDifferencesT<S>(f, c, UP, ctx, delta);                                       \
-  }                                                                                                      \
-  void interiorFlux(const FaceGeom &f, const CellGeom &cl, const CellGeom &cr, const S *UL, const S *UR, \
-                    const S *QL, const S *QR, const StepContext &ctx, S *F) const override {             \
-    self().template interiorFluxT<S>(f, cl, cr, UL, UR, QL, QR, ctx, F);                                 \
-  }                                                                                                      \
-  void boundaryFlux(const FaceGeom &f, const CellGeom &c, const S *UP, const S *QP, const StepContext &ctx, \
-                    S *F) const override {                                                               \
-    self().template boundaryFluxT<S>(f, c, UP, QP, ctx, F);                                              \
-  }                                                                                                      \
-  void cellResidual(const CellGeom &c, const S *U, const S *Udot, const S *Q, const StepContext &ctx,    \
-                    S *R) const override {                                                               \
-    self().template cellResidualT<S>(c, U, Udot, Q, ctx, R);                                             \
-  }                                                                                                      \
-  void pinResidual(const CellGeom &c, const S *U, const StepContext &ctx, S *R) const override {         \
-    self().template pinResidualT<S>(c, U, ctx, R);                                                       \
+#define HOLDFAST_FORWARD(S)                                                                                  \
+  void faceDifferences(const FaceGeom &f, const S *UL, const S *UR, S *delta) const override {               \
+    self().template faceDifferencesT<S>(f, UL, UR, delta);                                                   \
+  }                                                                                                          \
+  void boundaryDifferences(const FaceGeom &f, const CellGeom &c, const S *UP, const StepContext &ctx,        \
+                           S *delta) const override {                                                        \
+    self().template boundaryDifferencesT<S>(f, c, UP, ctx, delta);                                           \
+  }                                                                                                          \
+  void interiorFlux(const FaceGeom &f, const CellGeom &cl, const CellGeom &cr, const S *UL, const S *UR,     \
+                    const S *QL, const S *QR, const StepContext &ctx, S *F) const override {                 \
+    self().template interiorFluxT<S>(f, cl, cr, UL, UR, QL, QR, ctx, F);                                     \
+  }                                                                                                          \
+  void boundaryFlux(const FaceGeom &f, const CellGeom &c, const S *UP, const S *QP, const StepContext &ctx,  \
+                    S *F) const override {                                                                   \
+    self().template boundaryFluxT<S>(f, c, UP, QP, ctx, F);                                                  \
+  }                                                                                                          \
+  void cellResidual(const CellGeom &c, const S *U, const S *Udot, const S *Q, const StepContext &ctx, S *R)  \
+      const override {                                                                                       \
+    self().template cellResidualT<S>(c, U, Udot, Q, ctx, R);                                                 \
+  }                                                                                                          \
+  void pinResidual(const CellGeom &c, const S *U, const StepContext &ctx, S *R) const override {             \
+    self().template pinResidualT<S>(c, U, ctx, R);                                                           \
   }
   HOLDFAST_FORWARD(double)
   HOLDFAST_FORWARD(ADReal)

@@ -11,12 +11,12 @@
 namespace holdfast {
 
 struct RunOptions {
-  double timeEnd = 1.0;       // [s]
-  double timeStep = 1e-3;     // initial step [s]
-  double timeStepMax = 0;     // [s], 0: no limit
-  double cflMax = 0;          // Courant cap of the adaptive step, 0: fixed step
+  double timeEnd = 1.0;   // [s]
+  double timeStep = 1e-3; // initial step [s]
+  double timeStepMax = 0; // [s], 0: no limit
+  double cflMax = 0;      // Courant cap of the adaptive step, 0: fixed step
   PetscInt maxSteps = 1000000;
-  double outputInterval = 0;  // simulated time between snapshots [s], 0: first and last only
+  double outputInterval = 0; // simulated time between snapshots [s], 0: first and last only
   std::string outputDir = "out/run";
   bool quiet = false;
 };

@@ -36,7 +36,9 @@ void ManufacturedSolution::exact(const double *x, double t, int dim, double *u, 
   *p = pp;
 }
 
-double ManufacturedSolution::viscosityAt(const double *x) const { return viscosityField<double>(x[0], x[1], viscosity); }
+double ManufacturedSolution::viscosityAt(const double *x) const {
+  return viscosityField<double>(x[0], x[1], viscosity);
+}
 
 void ManufacturedSolution::momentumSource(const double *x, double t, int dim, double *f) const {
   using In = Sacado::Fad::SFad<double, 3>;

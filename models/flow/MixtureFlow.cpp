@@ -48,9 +48,10 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, bool freeSur
                               &mms, NULL));
   PetscCall(PetscOptionsReal("-mms_viscosity", "Base viscosity mu0 of the manufactured solution [Pa s]", NULL,
                              m->mms_.viscosity, &m->mms_.viscosity, NULL));
-  PetscCall(PetscOptionsRealArray("-ic_velocity", "Initial velocity [m/s]", NULL, m->icVelocity_, &nvel, NULL));
-  PetscCall(PetscOptionsBool("-ic_hydrostatic", "Start from the hydrostatic pressure of the initial fluid", NULL,
-                             hydro, &hydro, NULL));
+  PetscCall(
+      PetscOptionsRealArray("-ic_velocity", "Initial velocity [m/s]", NULL, m->icVelocity_, &nvel, NULL));
+  PetscCall(PetscOptionsBool("-ic_hydrostatic", "Start from the hydrostatic pressure of the initial fluid",
+                             NULL, hydro, &hydro, NULL));
   { // listed by -help whatever the physics; used with a free surface
     PetscCall(PetscOptionsReal("-vof_density_water", "Density of water [kg/m^3]", NULL, mix.densityWater,
                                &mix.densityWater, NULL));
@@ -60,8 +61,8 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, bool freeSur
                                &mix.viscosityWater, NULL));
     PetscCall(PetscOptionsReal("-vof_viscosity_air", "Viscosity of air [Pa s]", NULL, mix.viscosityAir,
                                &mix.viscosityAir, NULL));
-    PetscCall(PetscOptionsEList("-vof_scheme", "Face value of the water fraction", NULL, kFractionSchemeNames, 3,
-                                kFractionSchemeNames[fraction], &fraction, NULL));
+    PetscCall(PetscOptionsEList("-vof_scheme", "Face value of the water fraction", NULL, kFractionSchemeNames,
+                                3, kFractionSchemeNames[fraction], &fraction, NULL));
     PetscCall(PetscOptionsReal("-vof_hric_angle_exponent", "HRIC angle-blend exponent C_theta [-]", NULL,
                                m->fraction_.angleExponent, &m->fraction_.angleExponent, NULL));
     PetscCall(PetscOptionsRealArray("-ic_water_box",
@@ -72,11 +73,12 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, bool freeSur
 
   PetscCheck(mix.density > 0 && mix.densityWater > 0 && mix.densityAir > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "Densities must be positive [kg/m^3]");
-  PetscCheck(mix.viscosity > 0 && mix.viscosityWater > 0 && mix.viscosityAir > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "Viscosities must be positive [Pa s]");
+  PetscCheck(mix.viscosity > 0 && mix.viscosityWater > 0 && mix.viscosityAir > 0, comm,
+             PETSC_ERR_ARG_OUTOFRANGE, "Viscosities must be positive [Pa s]");
   PetscCheck(m->convection_.blending >= 0 && m->convection_.blending <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-flow_blending must lie in [0, 1], got %g", m->convection_.blending);
-  PetscCheck(m->upwind_.velocityScale >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-flow_upwind_smoothing must be >= 0");
+  PetscCheck(m->upwind_.velocityScale >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-flow_upwind_smoothing must be >= 0");
   PetscCheck(m->fraction_.angleExponent >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-vof_hric_angle_exponent must be >= 0");
   PetscCheck(!freeSurface || nbox == 0 || nbox == 2 * dim, comm, PETSC_ERR_ARG_SIZ,
@@ -111,10 +113,11 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, bool freeSur
       for (const std::string &r : regions)
         for (const char *suffix : {"_type", "_velocity", "_pressure", "_water"})
           found = found || name == r + suffix;
-      PetscCheck(found, comm, PETSC_ERR_ARG_WRONG,
-                 "Option -bc_%s names no boundary region of this mesh; regions:%s (options -bc_<region>_type, "
-                 "_velocity, _pressure, _water)",
-                 name.c_str(), known.c_str());
+      PetscCheck(
+          found, comm, PETSC_ERR_ARG_WRONG,
+          "Option -bc_%s names no boundary region of this mesh; regions:%s (options -bc_<region>_type, "
+          "_velocity, _pressure, _water)",
+          name.c_str(), known.c_str());
     }
   }
   bool anyPressure = false;
@@ -138,7 +141,8 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, bool freeSur
     PetscOptionsEnd();
     bc.kind = (BoundaryKind)kind;
     bc.exactVelocity = exact && (bc.kind == BoundaryKind::Wall || bc.kind == BoundaryKind::Inlet);
-    PetscCheck(bc.water >= 0 && bc.water <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "%s must lie in [0, 1]", opt[3]);
+    PetscCheck(bc.water >= 0 && bc.water <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "%s must lie in [0, 1]",
+               opt[3]);
     anyPressure = anyPressure || bc.fixesPressure();
     m->bcs_.push_back(bc);
   }

@@ -25,7 +25,8 @@ namespace holdfast {
 class MixtureFlow : public PhysicsT<MixtureFlow> {
 public:
   // Reads the -flow_*, -vof_*, -mms_*, -ic_* and -bc_<region>_* options.
-  static PetscErrorCode create(MPI_Comm comm, const Mesh &mesh, bool freeSurface, std::unique_ptr<Physics> *physics);
+  static PetscErrorCode create(MPI_Comm comm, const Mesh &mesh, bool freeSurface,
+                               std::unique_ptr<Physics> *physics);
 
   const Layout &layout() const override { return layout_; }
   int numGradients() const override { return layout_.components + 1; }

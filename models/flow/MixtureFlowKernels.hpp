@@ -38,8 +38,10 @@ void MixtureFlow::boundaryState(const FaceGeom &f, const S *UP, const StepContex
     break;
   }
   // Pressure: prescribed at outlets, hydrostatically extrapolated elsewhere.
-  if (bc.fixesPressure()) UB[ip_] = S(bc.pressure);
-  else UB[ip_] = UP[ip_] + mix_.rho(water(UP)) * gravityDot(f.d);
+  if (bc.fixesPressure())
+    UB[ip_] = S(bc.pressure);
+  else
+    UB[ip_] = UP[ip_] + mix_.rho(water(UP)) * gravityDot(f.d);
   // Water fraction: prescribed where fluid enters, zero gradient elsewhere.
   if (ic_ >= 0) {
     if (bc.kind == BoundaryKind::Inlet || (bc.kind == BoundaryKind::Outlet && value(un) < 0))
@@ -48,8 +50,8 @@ void MixtureFlow::boundaryState(const FaceGeom &f, const S *UP, const StepContex
 }
 
 template <class S>
-void MixtureFlow::boundaryDifferencesT(const FaceGeom &f, const CellGeom &, const S *UP, const StepContext &ctx,
-                                       S *delta) const {
+void MixtureFlow::boundaryDifferencesT(const FaceGeom &f, const CellGeom &, const S *UP,
+                                       const StepContext &ctx, S *delta) const {
   const int nc = layout_.components;
   S UB[8];
   boundaryState(f, UP, ctx, UB);
@@ -95,9 +97,12 @@ void MixtureFlow::interiorFluxT(const FaceGeom &f, const CellGeom &cl, const Cel
     }
     const S absF = wL * Fv - wR * Fv; // smooth |F| for the Courant number
     S cf = 0.0;
-    if (needL) cf += wL * fraction_.faceValue(cL, cR, &QL[ic_ * dim], dLR, dim, lam, S(absF * (ctx.timeStep / cl.volume)));
+    if (needL)
+      cf += wL *
+            fraction_.faceValue(cL, cR, &QL[ic_ * dim], dLR, dim, lam, S(absF * (ctx.timeStep / cl.volume)));
     if (needR)
-      cf += wR * fraction_.faceValue(cR, cL, &QR[ic_ * dim], dRL, dim, 1.0 - lam, S(absF * (ctx.timeStep / cr.volume)));
+      cf += wR * fraction_.faceValue(cR, cL, &QR[ic_ * dim], dRL, dim, 1.0 - lam,
+                                     S(absF * (ctx.timeStep / cr.volume)));
     F[ic_] = cf * Fv;
     rhoConv = mix_.rho(cf);
   }

@@ -34,13 +34,18 @@ struct HricFaceValue {
     const double cDn = (value(cD) - value(cU)) / den; // normalised donor value
     // Bounded downwind scheme in physical variables.
     S cf;
-    if (cDn < 0.0 || cDn > 1.0) cf = cD;
-    else if (cDn < 0.5) cf = 2.0 * cD - cU;
-    else cf = cA;
+    if (cDn < 0.0 || cDn > 1.0)
+      cf = cD;
+    else if (cDn < 0.5)
+      cf = 2.0 * cD - cU;
+    else
+      cf = cA;
     // Courant blend: full compression below Co = 0.3, upwind above 0.7.
     S wCo = 1.0;
-    if (value(courant) > 0.7) wCo = 0.0;
-    else if (value(courant) > 0.3) wCo = (0.7 - courant) / 0.4;
+    if (value(courant) > 0.7)
+      wCo = 0.0;
+    else if (value(courant) > 0.3)
+      wCo = (0.7 - courant) / 0.4;
     // Angle blend between interface normal and face direction; the epsilon keeps the derivative
     // of (cos theta)^C finite where the interface is parallel to the face direction.
     using std::pow;

@@ -22,11 +22,13 @@ PetscErrorCode Simulation::setUp(MPI_Comm comm) {
   PetscBool quiet = PETSC_FALSE;
   PetscOptionsBegin(comm, NULL, "Run control", "holdfast");
   PetscCall(PetscOptionsReal("-holdfast_time_end", "End time [s]", NULL, opt_.timeEnd, &opt_.timeEnd, NULL));
-  PetscCall(PetscOptionsReal("-holdfast_dt", "Initial time step [s]", NULL, opt_.timeStep, &opt_.timeStep, NULL));
+  PetscCall(
+      PetscOptionsReal("-holdfast_dt", "Initial time step [s]", NULL, opt_.timeStep, &opt_.timeStep, NULL));
   PetscCall(PetscOptionsReal("-holdfast_dt_max", "Largest time step, 0 for none [s]", NULL, opt_.timeStepMax,
                              &opt_.timeStepMax, NULL));
-  PetscCall(PetscOptionsReal("-holdfast_cfl_max", "Courant number the adaptive step aims at, 0 for a fixed step [-]",
-                             NULL, opt_.cflMax, &opt_.cflMax, NULL));
+  PetscCall(PetscOptionsReal("-holdfast_cfl_max",
+                             "Courant number the adaptive step aims at, 0 for a fixed step [-]", NULL,
+                             opt_.cflMax, &opt_.cflMax, NULL));
   PetscCall(PetscOptionsInt("-holdfast_steps_max", "Largest number of time steps", NULL, opt_.maxSteps,
                             &opt_.maxSteps, NULL));
   PetscCall(PetscOptionsReal("-holdfast_output_interval",
@@ -39,7 +41,8 @@ PetscErrorCode Simulation::setUp(MPI_Comm comm) {
   opt_.quiet = quiet;
   PetscCheck(opt_.timeEnd > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-holdfast_time_end must be positive [s]");
   PetscCheck(opt_.timeStep > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-holdfast_dt must be positive [s]");
-  PetscCheck(opt_.cflMax >= 0 && opt_.timeStepMax >= 0 && opt_.outputInterval >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+  PetscCheck(opt_.cflMax >= 0 && opt_.timeStepMax >= 0 && opt_.outputInterval >= 0, comm,
+             PETSC_ERR_ARG_OUTOFRANGE,
              "-holdfast_cfl_max, -holdfast_dt_max and -holdfast_output_interval must not be negative");
 
   PetscCall(CreateMesh(comm, &mesh_));
@@ -166,7 +169,8 @@ PetscErrorCode Simulation::IFunction(TS ts, PetscReal t, Vec U, Vec Udot, Vec F,
   return 0;
 }
 
-PetscErrorCode Simulation::IJacobian(TS ts, PetscReal t, Vec U, Vec Udot, PetscReal shift, Mat A, Mat B, void *ctx) {
+PetscErrorCode Simulation::IJacobian(TS ts, PetscReal t, Vec U, Vec Udot, PetscReal shift, Mat A, Mat B,
+                                     void *ctx) {
   auto *sim = static_cast<Simulation *>(ctx);
   PetscReal dt;
   PetscCall(TSGetTimeStep(ts, &dt));
@@ -212,7 +216,9 @@ PetscErrorCode Simulation::monitorValues(Vec U, std::vector<double> *values) {
   PetscCallMPI(MPI_Allreduce(mn.data(), gmn.data(), (int)nm, MPI_DOUBLE, MPI_MIN, comm_));
   values->resize(nm);
   for (size_t m = 0; m < nm; ++m)
-    (*values)[m] = mons[m].reduction == Monitor::Sum ? gsum[m] : mons[m].reduction == Monitor::Max ? gmx[m] : gmn[m];
+    (*values)[m] = mons[m].reduction == Monitor::Sum   ? gsum[m]
+                   : mons[m].reduction == Monitor::Max ? gmx[m]
+                                                       : gmn[m];
   return 0;
 }
 
@@ -325,7 +331,8 @@ PetscErrorCode Simulation::Monitor(TS ts, PetscInt step, PetscReal time, Vec U, 
     fflush(sim->csv_);
   }
   if (!sim->opt_.quiet && step > 0) {
-    PetscCall(PetscPrintf(sim->comm_, "step %5d  t = %-10.5g s  dt = %-9.3g s  newton %2d  krylov %4d  %6.2f s",
+    PetscCall(PetscPrintf(sim->comm_,
+                          "step %5d  t = %-10.5g s  dt = %-9.3g s  newton %2d  krylov %4d  %6.2f s",
                           (int)step, time, dt, (int)dNewton, (int)dKrylov, now - sim->lastWall_));
     for (size_t m = 0; m < mon.size() && m < 4; ++m)
       PetscCall(PetscPrintf(sim->comm_, "  %s %.6g", names[m].name.c_str(), mon[m]));
@@ -334,7 +341,8 @@ PetscErrorCode Simulation::Monitor(TS ts, PetscInt step, PetscReal time, Vec U, 
   sim->rejected_ = rejected;
   sim->lastWall_ = now;
   const bool last = time >= sim->opt_.timeEnd * (1 - 1e-12);
-  if (step == 0 || (sim->opt_.outputInterval > 0 && time >= sim->nextOutput_ - 1e-12 * sim->opt_.timeEnd) || last) {
+  if (step == 0 || (sim->opt_.outputInterval > 0 && time >= sim->nextOutput_ - 1e-12 * sim->opt_.timeEnd) ||
+      last) {
     PetscCall(WriteSnapshot(sim->mesh_, *sim->physics_, *sim->assembler_, U, time, sim->snapshot_,
                             sim->opt_.outputDir));
     sim->snapshots_.push_back({sim->snapshot_++, time});
@@ -362,8 +370,9 @@ PetscErrorCode Simulation::run() {
   PetscCall(TSSolve(ts_, U_));
   TSConvergedReason reason;
   PetscCall(TSGetConvergedReason(ts_, &reason));
-  PetscCheck(reason >= 0, comm_, PETSC_ERR_NOT_CONVERGED, "Time stepping failed: %s (output written so far is kept in %s)",
-             TSConvergedReasons[reason], opt_.outputDir.c_str());
+  PetscCheck(reason >= 0, comm_, PETSC_ERR_NOT_CONVERGED,
+             "Time stepping failed: %s (output written so far is kept in %s)", TSConvergedReasons[reason],
+             opt_.outputDir.c_str());
   return 0;
 }
 

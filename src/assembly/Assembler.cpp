@@ -57,7 +57,8 @@ struct Block {
 } // namespace
 
 Assembler::Assembler(Mesh &mesh, Physics &physics)
-    : mesh_(mesh), phys_(physics), dim_(mesh.dim), nc_(physics.layout().components), nq_(physics.numGradients()) {}
+    : mesh_(mesh), phys_(physics), dim_(mesh.dim), nc_(physics.layout().components),
+      nq_(physics.numGradients()) {}
 
 PetscErrorCode Assembler::setUp() {
   DM dm = mesh_.dm;
@@ -100,7 +101,8 @@ PetscErrorCode Assembler::setUp() {
       for (int q = 0; q < nq_; ++q)
         invertSymmetric(dim_, &M[q * dim_ * dim_], &minv_[((size_t)c * nq_ + q) * dim_ * dim_]);
     }
-    dQOffset_[c + 1] = dQOffset_[c] + (mesh_.level[c] <= 1 ? (size_t)nq_ * dim_ * (1 + neighbours_[c].size()) * nc_ : 0);
+    dQOffset_[c + 1] =
+        dQOffset_[c] + (mesh_.level[c] <= 1 ? (size_t)nq_ * dim_ * (1 + neighbours_[c].size()) * nc_ : 0);
   }
   Q_.assign((size_t)n * nq_ * dim_, 0.0);
   dQ_.assign(dQOffset_[n], 0.0);
@@ -125,7 +127,8 @@ PetscErrorCode Assembler::setUp() {
         cand = c;
       }
     }
-    PetscCallMPI(MPI_Allreduce(&mine, &best, 1, MPI_DOUBLE_INT, MPI_MINLOC, PetscObjectComm((PetscObject)dm)));
+    PetscCallMPI(
+        MPI_Allreduce(&mine, &best, 1, MPI_DOUBLE_INT, MPI_MINLOC, PetscObjectComm((PetscObject)dm)));
     if (best.rank == rank) pinCell_ = cand;
   }
   return 0;
@@ -137,8 +140,10 @@ void Assembler::gradients(const PetscScalar *U, const StepContext &ctx) {
   std::vector<double> acc((size_t)n * qd, 0.0), delta(nq_);
   for (const FaceGeom &f : mesh_.faces) {
     const double w = 1.0 / (f.dist * f.dist);
-    if (f.right >= 0) phys_.faceDifferences(f, cellState(U, f.left), cellState(U, f.right), delta.data());
-    else phys_.boundaryDifferences(f, mesh_.cells[f.left], cellState(U, f.left), ctx, delta.data());
+    if (f.right >= 0)
+      phys_.faceDifferences(f, cellState(U, f.left), cellState(U, f.right), delta.data());
+    else
+      phys_.boundaryDifferences(f, mesh_.cells[f.left], cellState(U, f.left), ctx, delta.data());
     for (int s = 0; s < 2; ++s) {
       const PetscInt c = s ? f.right : f.left;
       if (c < 0 || mesh_.level[c] > 1) continue;
@@ -179,9 +184,12 @@ void Assembler::gradientDerivatives(const PetscScalar *U, const StepContext &ctx
         ++j;
         const double *un = cellState(U, f.left == c ? f.right : f.left);
         for (int k = 0; k < nc_; ++k) UN[k] = ADReal(nvar, j * nc_ + k, un[k]);
-        if (f.left == c) phys_.faceDifferences(f, UP.data(), UN.data(), delta.data());
-        else phys_.faceDifferences(f, UN.data(), UP.data(), delta.data());
-      } else phys_.boundaryDifferences(f, mesh_.cells[c], UP.data(), ctx, delta.data());
+        if (f.left == c)
+          phys_.faceDifferences(f, UP.data(), UN.data(), delta.data());
+        else
+          phys_.faceDifferences(f, UN.data(), UP.data(), delta.data());
+      } else
+        phys_.boundaryDifferences(f, mesh_.cells[c], UP.data(), ctx, delta.data());
       for (int q = 0; q < nq_; ++q) {
         if (f.right < 0 && !phys_.boundaryInGradient(q, f.region)) continue;
         for (int k = 0; k < dim_; ++k) acc[q * dim_ + k] += w * f.d[k] * delta[q];
@@ -213,9 +221,10 @@ PetscErrorCode Assembler::residual(const StepContext &ctx, const PetscScalar *U,
     const bool ownL = ownedIndex_[L] >= 0, ownR = Rr >= 0 && ownedIndex_[Rr] >= 0;
     if (!ownL && !ownR) continue;
     if (Rr >= 0)
-      phys_.interiorFlux(f, mesh_.cells[L], mesh_.cells[Rr], cellState(U, L), cellState(U, Rr), &Q_[(size_t)L * qd],
-                         &Q_[(size_t)Rr * qd], ctx, flux.data());
-    else phys_.boundaryFlux(f, mesh_.cells[L], cellState(U, L), &Q_[(size_t)L * qd], ctx, flux.data());
+      phys_.interiorFlux(f, mesh_.cells[L], mesh_.cells[Rr], cellState(U, L), cellState(U, Rr),
+                         &Q_[(size_t)L * qd], &Q_[(size_t)Rr * qd], ctx, flux.data());
+    else
+      phys_.boundaryFlux(f, mesh_.cells[L], cellState(U, L), &Q_[(size_t)L * qd], ctx, flux.data());
     for (int k = 0; k < nc_; ++k) {
       if (ownL) F[ownedIndex_[L] + k] += flux[k];
       if (ownR) F[ownedIndex_[Rr] + k] -= flux[k];
@@ -223,7 +232,8 @@ PetscErrorCode Assembler::residual(const StepContext &ctx, const PetscScalar *U,
   }
   for (PetscInt c = 0; c < mesh_.numCells; ++c) {
     if (ownedIndex_[c] < 0) continue;
-    phys_.cellResidual(mesh_.cells[c], cellState(U, c), &Udot[ownedIndex_[c]], &Q_[(size_t)c * qd], ctx, R.data());
+    phys_.cellResidual(mesh_.cells[c], cellState(U, c), &Udot[ownedIndex_[c]], &Q_[(size_t)c * qd], ctx,
+                       R.data());
     for (int k = 0; k < nc_; ++k) F[ownedIndex_[c] + k] += R[k];
   }
   if (pinCell_ >= 0) {
@@ -277,7 +287,8 @@ PetscErrorCode Assembler::jacobian(const StepContext &ctx, PetscReal shift, cons
       for (int j = 0; j < nc_; ++j) cols[s * nc_ + j] = localIndex_[blk.cells[s]] + j;
     if (sign != 1.0)
       for (double &v : blk.values) v *= sign;
-    PetscCall(MatSetValuesLocal(J, nc_, rows.data(), (PetscInt)cols.size(), cols.data(), blk.values.data(), ADD_VALUES));
+    PetscCall(MatSetValuesLocal(J, nc_, rows.data(), (PetscInt)cols.size(), cols.data(), blk.values.data(),
+                                ADD_VALUES));
     if (sign != 1.0)
       for (double &v : blk.values) v *= sign;
     return 0;
@@ -398,7 +409,8 @@ PetscErrorCode Assembler::createMatrix(Mat *J) {
       for (int j = 0; j < nc_; ++j) cols.push_back(localIndex_[s] + j);
     for (int k = 0; k < nc_; ++k) rows[k] = localIndex_[c] + k;
     zeros.assign(rows.size() * cols.size(), 0.0);
-    PetscCall(MatSetValuesLocal(P, nc_, rows.data(), (PetscInt)cols.size(), cols.data(), zeros.data(), INSERT_VALUES));
+    PetscCall(MatSetValuesLocal(P, nc_, rows.data(), (PetscInt)cols.size(), cols.data(), zeros.data(),
+                                INSERT_VALUES));
   }
   PetscCall(MatAssemblyBegin(P, MAT_FINAL_ASSEMBLY));
   PetscCall(MatAssemblyEnd(P, MAT_FINAL_ASSEMBLY));

@@ -32,7 +32,8 @@ PetscErrorCode WriteSnapshot(const Mesh &mesh, const Physics &physics, const Ass
     for (int r = 1; r < size; ++r) displs[r] = displs[r - 1] + counts[r - 1];
     all.resize(displs[size - 1] + counts[size - 1]);
   }
-  PetscCallMPI(MPI_Gatherv(rows.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0, comm));
+  PetscCallMPI(
+      MPI_Gatherv(rows.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0, comm));
   if (!rank) {
     char path[PETSC_MAX_PATH_LEN];
     std::snprintf(path, sizeof path, "%s/cells.%04d.csv", dir.c_str(), index);
@@ -44,7 +45,8 @@ PetscErrorCode WriteSnapshot(const Mesh &mesh, const Physics &physics, const Ass
     fprintf(fp, "volume");
     for (const FieldInfo &f : L.fields)
       for (int k = 0; k < f.components; ++k)
-        f.components > 1 ? fprintf(fp, ",%s_%s", f.name.c_str(), axes[k]) : fprintf(fp, ",%s", f.name.c_str());
+        f.components > 1 ? fprintf(fp, ",%s_%s", f.name.c_str(), axes[k])
+                         : fprintf(fp, ",%s", f.name.c_str());
     fprintf(fp, "\n");
     for (size_t i = 0; i < all.size(); i += width) {
       for (int k = 0; k < width; ++k) fprintf(fp, k ? ",%.10g" : "%.10g", all[i + k]);

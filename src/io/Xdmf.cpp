@@ -51,7 +51,8 @@ const char *topologyName(int dim, hsize_t nodes) {
 
 } // namespace
 
-PetscErrorCode WriteXdmf(const std::string &dir, const std::vector<std::pair<int, double>> &snapshots, int dim) {
+PetscErrorCode WriteXdmf(const std::string &dir, const std::vector<std::pair<int, double>> &snapshots,
+                         int dim) {
   const std::string path = dir + "/series.xmf";
   FILE *fp = fopen(path.c_str(), "w");
   PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot write %s", path.c_str());
@@ -64,8 +65,8 @@ PetscErrorCode WriteXdmf(const std::string &dir, const std::vector<std::pair<int
     hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     PetscCheck(f >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot read %s", file.c_str());
     hsize_t cells[2], verts[2];
-    PetscCheck(dims2(f, "/viz/topology/cells", cells) && dims2(f, "/geometry/vertices", verts), PETSC_COMM_SELF,
-               PETSC_ERR_FILE_READ, "%s lacks the viz topology", file.c_str());
+    PetscCheck(dims2(f, "/viz/topology/cells", cells) && dims2(f, "/geometry/vertices", verts),
+               PETSC_COMM_SELF, PETSC_ERR_FILE_READ, "%s lacks the viz topology", file.c_str());
     std::vector<Dataset> fields;
     hid_t g = H5Gopen2(f, "/cell_fields", H5P_DEFAULT);
     if (g >= 0) {
@@ -74,21 +75,29 @@ PetscErrorCode WriteXdmf(const std::string &dir, const std::vector<std::pair<int
     }
     H5Fclose(f);
     fprintf(fp, "<Grid Name=\"step\" GridType=\"Uniform\">\n<Time Value=\"%.10g\"/>\n", time);
-    fprintf(fp, "<Topology TopologyType=\"%s\" NumberOfElements=\"%llu\">\n"
-                "<DataItem Format=\"HDF\" Dimensions=\"%llu %llu\" NumberType=\"Int\">%s:/viz/topology/cells</DataItem>\n"
-                "</Topology>\n",
+    fprintf(fp,
+            "<Topology TopologyType=\"%s\" NumberOfElements=\"%llu\">\n"
+            "<DataItem Format=\"HDF\" Dimensions=\"%llu %llu\" "
+            "NumberType=\"Int\">%s:/viz/topology/cells</DataItem>\n"
+            "</Topology>\n",
             topologyName(dim, cells[1]), (unsigned long long)cells[0], (unsigned long long)cells[0],
             (unsigned long long)cells[1], h5);
-    fprintf(fp, "<Geometry GeometryType=\"%s\">\n<DataItem Format=\"HDF\" Dimensions=\"%llu %llu\">%s:/geometry/vertices"
-                "</DataItem>\n</Geometry>\n",
+    fprintf(fp,
+            "<Geometry GeometryType=\"%s\">\n<DataItem Format=\"HDF\" Dimensions=\"%llu "
+            "%llu\">%s:/geometry/vertices"
+            "</DataItem>\n</Geometry>\n",
             dim == 2 ? "XY" : "XYZ", (unsigned long long)verts[0], (unsigned long long)verts[1], h5);
     for (const Dataset &d : fields) {
       const char *name = d.path.c_str() + std::string("/cell_fields/state_").size();
       char shape[64];
-      if (d.dims[1]) std::snprintf(shape, sizeof shape, "%llu %llu", (unsigned long long)d.dims[0], (unsigned long long)d.dims[1]);
-      else std::snprintf(shape, sizeof shape, "%llu", (unsigned long long)d.dims[0]);
-      fprintf(fp, "<Attribute Name=\"%s\" AttributeType=\"%s\" Center=\"Cell\">\n"
-                  "<DataItem Format=\"HDF\" Dimensions=\"%s\">%s:%s</DataItem>\n</Attribute>\n",
+      if (d.dims[1])
+        std::snprintf(shape, sizeof shape, "%llu %llu", (unsigned long long)d.dims[0],
+                      (unsigned long long)d.dims[1]);
+      else
+        std::snprintf(shape, sizeof shape, "%llu", (unsigned long long)d.dims[0]);
+      fprintf(fp,
+              "<Attribute Name=\"%s\" AttributeType=\"%s\" Center=\"Cell\">\n"
+              "<DataItem Format=\"HDF\" Dimensions=\"%s\">%s:%s</DataItem>\n</Attribute>\n",
               name, d.dims[1] ? "Vector" : "Scalar", shape, h5, d.path.c_str());
     }
     fprintf(fp, "</Grid>\n");

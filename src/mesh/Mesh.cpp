@@ -36,7 +36,8 @@ PetscErrorCode EnsureMeshFile(MPI_Comm comm, bool *fromFile) {
     if (!rank) {
       PetscCall(PetscPrintf(PETSC_COMM_SELF, "holdfast: meshing %s with gmsh\n", geo.c_str()));
       const std::string cmd = "gmsh -v 1 -3 -format msh41 -o '" + file + "' '" + geo + "' > /dev/null";
-      PetscCheck(std::system(cmd.c_str()) == 0, PETSC_COMM_SELF, PETSC_ERR_LIB, "gmsh failed: %s", cmd.c_str());
+      PetscCheck(std::system(cmd.c_str()) == 0, PETSC_COMM_SELF, PETSC_ERR_LIB, "gmsh failed: %s",
+                 cmd.c_str());
     }
     PetscCallMPI(MPI_Barrier(comm));
     ok = access(file.c_str(), R_OK) == 0;
@@ -81,12 +82,15 @@ PetscErrorCode DistortMesh(DM dm, double amplitude, const double *lo, const doub
 PetscErrorCode RegionNames(DM dm, bool fromFile, int dim, std::vector<std::string> *names) {
   names->clear();
   if (!fromFile) {
-    if (dim == 2) *names = {"left", "right", "bottom", "top"};
-    else *names = {"left", "right", "front", "back", "bottom", "top"};
+    if (dim == 2)
+      *names = {"left", "right", "bottom", "top"};
+    else
+      *names = {"left", "right", "front", "back", "bottom", "top"};
     return 0;
   }
-  static const std::set<std::string> builtin = {"depth", "celltype", "Cell Sets", "Face Sets", "Vertex Sets",
-                                                "Edge Sets", "marker", "ghost", "vtk", "dim"};
+  static const std::set<std::string> builtin = {"depth",       "celltype",  "Cell Sets", "Face Sets",
+                                                "Vertex Sets", "Edge Sets", "marker",    "ghost",
+                                                "vtk",         "dim"};
   PetscInt nl;
   PetscCall(DMGetNumLabels(dm, &nl));
   for (PetscInt l = 0; l < nl; ++l) {
@@ -105,8 +109,10 @@ PetscErrorCode BoxRegion(const double *xf, const double *lo, const double *hi, i
     const double L = hi[k] - lo[k];
     // index into {left,right,(front,back),bottom,top}
     const int axis = dim == 2 ? k : (k == 0 ? 0 : (k == 1 ? 1 : 2));
-    if (std::fabs(xf[k] - lo[k]) < tol * L) *region = 2 * axis;
-    else if (std::fabs(xf[k] - hi[k]) < tol * L) *region = 2 * axis + 1;
+    if (std::fabs(xf[k] - lo[k]) < tol * L)
+      *region = 2 * axis;
+    else if (std::fabs(xf[k] - hi[k]) < tol * L)
+      *region = 2 * axis + 1;
   }
   return 0;
 }
@@ -159,8 +165,8 @@ PetscErrorCode CreateMesh(MPI_Comm comm, Mesh *mesh) {
   PetscReal distortion = 0;
   PetscOptionsBegin(comm, NULL, "Mesh", "holdfast");
   PetscCall(PetscOptionsReal("-holdfast_mesh_distortion",
-                             "Sinusoidal distortion of interior vertices, in mean cell sizes [-]", NULL, distortion,
-                             &distortion, NULL));
+                             "Sinusoidal distortion of interior vertices, in mean cell sizes [-]", NULL,
+                             distortion, &distortion, NULL));
   PetscOptionsEnd();
   PetscCall(DistortMesh(dm, distortion, mesh->lower, mesh->upper));
   PetscCall(DMViewFromOptions(dm, NULL, "-holdfast_dm_view"));
@@ -258,9 +264,11 @@ PetscErrorCode CreateMesh(MPI_Comm comm, Mesh *mesh) {
           PetscCall(DMLabelGetValue(labels[r], f, &v));
           if (v >= 0) g.region = (int)r;
         }
-      } else PetscCall(BoxRegion(g.x, mesh->lower, mesh->upper, (int)dim, &g.region));
+      } else
+        PetscCall(BoxRegion(g.x, mesh->lower, mesh->upper, (int)dim, &g.region));
       PetscCheck(g.region >= 0, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG,
-                 "Boundary face %" PetscInt_FMT " at (%g, %g, %g) belongs to no named boundary region; give every "
+                 "Boundary face %" PetscInt_FMT
+                 " at (%g, %g, %g) belongs to no named boundary region; give every "
                  "boundary a Gmsh physical name",
                  f, g.x[0], g.x[1], g.x[2]);
     }

@@ -6,7 +6,7 @@ import re
 import subprocess
 import sys
 
-exe, root = sys.argv[1], sys.argv[2]
+exe, root = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
 os.environ.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 out = os.path.abspath("out/test_cavity")
 subprocess.run([exe, "-options_file", "scene.opts", "-holdfast_output", out, "-holdfast_quiet", "-pc_type", "lu",

@@ -17,7 +17,9 @@ std::unique_ptr<Simulation> Scene(const std::string &options, bool run, MPI_Comm
   return sim;
 }
 
-double Order(double coarse, double fine, double ratio) { return std::log(coarse / fine) / std::log(ratio); }
+double Order(double coarse, double fine, double ratio) {
+  return std::log(coarse / fine) / std::log(ratio);
+}
 
 double SeriesValue(const std::string &dir, const std::string &column, int row) {
   std::ifstream in(dir + "/series.csv");

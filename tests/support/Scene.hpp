@@ -7,7 +7,8 @@
 namespace holdfast::test {
 
 // Replaces the options database with `options` and sets the scene up (and runs it when `run`).
-std::unique_ptr<Simulation> Scene(const std::string &options, bool run = true, MPI_Comm comm = PETSC_COMM_WORLD);
+std::unique_ptr<Simulation> Scene(const std::string &options, bool run = true,
+                                  MPI_Comm comm = PETSC_COMM_WORLD);
 
 // Observed order of convergence from errors on meshes refined by `ratio`.
 double Order(double coarse, double fine, double ratio = 2.0);

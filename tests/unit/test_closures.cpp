@@ -61,7 +61,8 @@ TEST(HricFaceValue, ADDerivativeMatchesFiniteDifferences) {
     xp[k] += e;
     xm[k] -= e;
     const double fd = (h.faceValue(xp[0], xp[1], &xp[2], d, 2, 0.5, xp[4]) -
-                       h.faceValue(xm[0], xm[1], &xm[2], d, 2, 0.5, xm[4])) / (2 * e);
+                       h.faceValue(xm[0], xm[1], &xm[2], d, 2, 0.5, xm[4])) /
+                      (2 * e);
     EXPECT_NEAR(f.dx(k), fd, 1e-7 * (1 + std::fabs(fd))) << "input " << k;
   }
 }
@@ -104,7 +105,8 @@ TEST(ManufacturedSolution, SourceMatchesFiniteDifferencesOfTheExactFields) {
       conv += vel(X, Y, t, j) * d(i, j, X, Y) + vel(X, Y, t, i) * d(j, j, X, Y);
       // d_j [mu (d_j u_i + d_i u_j)] by central differences of the flux
       auto flux = [&](double x, double y) { return mu(x, y) * (d(i, j, x, y) + d(j, i, x, y)); };
-      diff += j == 0 ? (flux(X + h, Y) - flux(X - h, Y)) / (2 * h) : (flux(X, Y + h) - flux(X, Y - h)) / (2 * h);
+      diff +=
+          j == 0 ? (flux(X + h, Y) - flux(X - h, Y)) / (2 * h) : (flux(X, Y + h) - flux(X, Y - h)) / (2 * h);
     }
     const double expected = dudt + conv - diff + d(2, i, X, Y);
     EXPECT_NEAR(f[i], expected, 1e-5 * (1 + std::fabs(expected)));

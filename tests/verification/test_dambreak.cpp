@@ -9,8 +9,9 @@ using namespace holdfast;
 
 namespace {
 
-const std::string kColumn = "-holdfast_physics free-surface -dm_plex_box_faces 30,18 -dm_plex_box_upper 0.285,0.171 "
-                            "-ic_water_box 0,0.057,0,0.114 -snes_rtol 1e-10 -snes_atol 1e-10 ";
+const std::string kColumn =
+    "-holdfast_physics free-surface -dm_plex_box_faces 30,18 -dm_plex_box_upper 0.285,0.171 "
+    "-ic_water_box 0,0.057,0,0.114 -snes_rtol 1e-10 -snes_atol 1e-10 ";
 
 std::vector<std::vector<double>> Series(const std::string &dir) {
   std::ifstream in(dir + "/series.csv");
@@ -42,8 +43,9 @@ TEST(DamBreak, ConservesWaterKeepsBoundsAndAdvances) {
     maxc = std::max(maxc, rows[i][12]);
   }
   const double front = rows.back()[13];
-  PetscPrintf(PETSC_COMM_WORLD, "dam break: %zu steps, worst water-volume change per step %.2e, c in [%.2e, %.6f], "
-                                "front at t = 0.1 s: %.4f m = %.2f a\n",
+  PetscPrintf(PETSC_COMM_WORLD,
+              "dam break: %zu steps, worst water-volume change per step %.2e, c in [%.2e, %.6f], "
+              "front at t = 0.1 s: %.4f m = %.2f a\n",
               rows.size() - 1, worstStep, minc, maxc, front, front / 0.057);
   EXPECT_LT(worstStep, 1e-10);
   EXPECT_LT(std::fabs(rows.back()[9] - v0) / v0, 1e-10);

@@ -50,11 +50,13 @@ double DirectionalError(Simulation &sim) {
   return nDiff / nJv;
 }
 
-const std::string kCavity = "-dm_plex_box_faces 12,10 -flow_density 1 -flow_viscosity 0.01 -bc_top_velocity 1,0 "
-                            "-holdfast_dt 0.2 -holdfast_time_end 0.6 -holdfast_output out/test_jacobian -pc_type lu ";
-const std::string kColumn = "-holdfast_physics free-surface -dm_plex_box_faces 12,8 -dm_plex_box_upper 0.285,0.171 "
-                            "-ic_water_box 0,0.057,0,0.114 -ic_velocity 0.05,0.02 -holdfast_dt 1e-3 -holdfast_time_end 0.004 "
-                            "-holdfast_output out/test_jacobian -pc_type lu ";
+const std::string kCavity =
+    "-dm_plex_box_faces 12,10 -flow_density 1 -flow_viscosity 0.01 -bc_top_velocity 1,0 "
+    "-holdfast_dt 0.2 -holdfast_time_end 0.6 -holdfast_output out/test_jacobian -pc_type lu ";
+const std::string kColumn =
+    "-holdfast_physics free-surface -dm_plex_box_faces 12,8 -dm_plex_box_upper 0.285,0.171 "
+    "-ic_water_box 0,0.057,0,0.114 -ic_velocity 0.05,0.02 -holdfast_dt 1e-3 -holdfast_time_end 0.004 "
+    "-holdfast_output out/test_jacobian -pc_type lu ";
 
 } // namespace
 
@@ -86,7 +88,8 @@ TEST(Jacobian, FreeSurfaceUpwindAndHric) {
 
 TEST(Jacobian, PressureOutletAndInlet) {
   // Central convection: in a channel the cross-stream fluxes sit at the upwind switch (zero).
-  auto sim = test::Scene("-flow_convection cds -dm_plex_box_faces 12,6 -dm_plex_box_upper 2,1 -flow_density 1 -flow_viscosity 0.02 "
+  auto sim = test::Scene("-flow_convection cds -dm_plex_box_faces 12,6 -dm_plex_box_upper 2,1 -flow_density "
+                         "1 -flow_viscosity 0.02 "
                          "-bc_left_type inlet -bc_left_velocity 1,0 -bc_right_type outlet -holdfast_dt 0.1 "
                          "-holdfast_time_end 0.3 -holdfast_output out/test_jacobian -pc_type lu");
   EXPECT_LT(DirectionalError(*sim), 1e-7);

@@ -19,13 +19,15 @@ Errors Run(const std::string &options, double time) {
 }
 
 // Errors on three refinements and the orders between the two finest.
-void Study(const std::string &name, const std::string &base, const std::vector<std::string> &meshes, double time,
-           double minVelocityOrder, double minPressureOrder) {
+void Study(const std::string &name, const std::string &base, const std::vector<std::string> &meshes,
+           double time, double minVelocityOrder, double minPressureOrder) {
   std::vector<Errors> err;
   for (const auto &m : meshes) err.push_back(Run(base + " " + m, time));
-  const double ou = test::Order(err[1].velocity, err[2].velocity), op = test::Order(err[1].pressure, err[2].pressure);
-  PetscPrintf(PETSC_COMM_WORLD, "%s: L2 velocity %.3e %.3e %.3e  pressure %.3e %.3e %.3e  order u %.2f p %.2f\n",
-              name.c_str(), err[0].velocity, err[1].velocity, err[2].velocity, err[0].pressure, err[1].pressure,
+  const double ou = test::Order(err[1].velocity, err[2].velocity),
+               op = test::Order(err[1].pressure, err[2].pressure);
+  PetscPrintf(PETSC_COMM_WORLD,
+              "%s: L2 velocity %.3e %.3e %.3e  pressure %.3e %.3e %.3e  order u %.2f p %.2f\n", name.c_str(),
+              err[0].velocity, err[1].velocity, err[2].velocity, err[0].pressure, err[1].pressure,
               err[2].pressure, ou, op);
   PetscMPIInt rank;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
@@ -38,15 +40,18 @@ void Study(const std::string &name, const std::string &base, const std::vector<s
   EXPECT_GE(op, minPressureOrder);
 }
 
-const std::string kSteady = "-mms steady -flow_density 1 -mms_viscosity 0.1 -flow_convection cds -holdfast_dt 1000 "
-                            "-holdfast_time_end 2000 -holdfast_output out/test_mms -pc_type lu -snes_rtol 1e-12 "
-                            "-snes_atol 1e-13";
+const std::string kSteady =
+    "-mms steady -flow_density 1 -mms_viscosity 0.1 -flow_convection cds -holdfast_dt 1000 "
+    "-holdfast_time_end 2000 -holdfast_output out/test_mms -pc_type lu -snes_rtol 1e-12 "
+    "-snes_atol 1e-13";
 const std::vector<std::string> kBoxes = {"-dm_plex_box_faces 16,16", "-dm_plex_box_faces 32,32",
                                          "-dm_plex_box_faces 64,64"};
 
 } // namespace
 
-TEST(ManufacturedSolution, SteadyCartesian) { Study("steady cartesian", kSteady, kBoxes, 2000, 1.8, 1.5); }
+TEST(ManufacturedSolution, SteadyCartesian) {
+  Study("steady cartesian", kSteady, kBoxes, 2000, 1.8, 1.5);
+}
 
 TEST(ManufacturedSolution, SteadyDistorted) {
   // Non-orthogonal, non-uniform cells.
@@ -61,8 +66,8 @@ TEST(ManufacturedSolution, SteadyTriangles) {
   for (const char *h : {"0.1", "0.05", "0.025"}) {
     const std::string msh = std::string("out/mms_square_") + h + ".msh";
     if (!rank) {
-      const std::string cmd = std::string("gmsh -v 0 -2 -setnumber h ") + h + " " HOLDFAST_SOURCE_DIR
-                              "/cases/mms/square.geo -o " + msh;
+      const std::string cmd = std::string("gmsh -v 0 -2 -setnumber h ") + h +
+                              " " HOLDFAST_SOURCE_DIR "/cases/mms/square.geo -o " + msh;
       ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
     }
     MPI_Barrier(PETSC_COMM_WORLD);
@@ -77,7 +82,8 @@ TEST(ManufacturedSolution, UnsteadyCartesianBDF2) {
   // Time step refined with the mesh, BDF2: second order in space and time together.
   Study("unsteady cartesian bdf2",
         "-mms unsteady -flow_density 1 -mms_viscosity 0.1 -flow_convection cds -holdfast_time_end 0.5 "
-        "-holdfast_output out/test_mms -pc_type lu -snes_rtol 1e-12 -snes_atol 1e-13 -ts_type bdf -ts_bdf_order 2",
+        "-holdfast_output out/test_mms -pc_type lu -snes_rtol 1e-12 -snes_atol 1e-13 -ts_type bdf "
+        "-ts_bdf_order 2",
         {"-dm_plex_box_faces 16,16 -holdfast_dt 0.05", "-dm_plex_box_faces 32,32 -holdfast_dt 0.025",
          "-dm_plex_box_faces 64,64 -holdfast_dt 0.0125"},
         0.5, 1.8, 1.5);

@@ -7,9 +7,10 @@
 using namespace holdfast;
 
 TEST(Tank, StaysAtRestHydrostatically) {
-  auto sim = test::Scene("-holdfast_physics free-surface -dm_plex_box_faces 20,20 -ic_water_box 0,1,0,0.5 "
-                         "-holdfast_dt 1e-2 -holdfast_time_end 1 -holdfast_output out/test_tank -ic_hydrostatic 0 "
-                         "-snes_atol 1e-12 -snes_rtol 1e-14 -ksp_rtol 1e-14 -ksp_atol 1e-16");
+  auto sim =
+      test::Scene("-holdfast_physics free-surface -dm_plex_box_faces 20,20 -ic_water_box 0,1,0,0.5 "
+                  "-holdfast_dt 1e-2 -holdfast_time_end 1 -holdfast_output out/test_tank -ic_hydrostatic 0 "
+                  "-snes_atol 1e-12 -snes_rtol 1e-14 -ksp_rtol 1e-14 -ksp_atol 1e-16");
   Mesh &mesh = sim->mesh();
   Assembler &as = sim->assembler();
   const double g = 9.81, rw = 1000, ra = 1.2, h = 0.5, H = 1.0;
@@ -48,8 +49,9 @@ TEST(Tank, StaysAtRestHydrostatically) {
   VecRestoreArrayRead(sim->solution(), &u);
   double loc[4] = {pmax, dev, vmax, dc}, glob[4];
   MPI_Allreduce(loc, glob, 4, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
-  PetscPrintf(PETSC_COMM_WORLD, "tank: max|v| %.3e m/s, pressure deviation %.3e relative, fraction change %.3e\n",
-              glob[2], glob[1] / glob[0], glob[3]);
+  PetscPrintf(PETSC_COMM_WORLD,
+              "tank: max|v| %.3e m/s, pressure deviation %.3e relative, fraction change %.3e\n", glob[2],
+              glob[1] / glob[0], glob[3]);
   EXPECT_LT(glob[2], 1e-8);
   EXPECT_LT(glob[1] / glob[0], 1e-6);
   EXPECT_LT(glob[3], 1e-12);
