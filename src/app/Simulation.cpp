@@ -261,8 +261,15 @@ PetscErrorCode Simulation::errors(double time, std::vector<double> *err) {
 PetscErrorCode Simulation::PostStep(TS ts) {
   Simulation *sim;
   PetscCall(TSGetApplicationContext(ts, &sim));
-  PetscReal dt;
-  PetscCall(TSGetTimeStep(ts, &dt));
+  PetscReal t, tPrev;
+  PetscCall(TSGetTime(ts, &t));
+  PetscCall(TSGetPrevTime(ts, &tPrev));
+  const double dt = t - tPrev; // the step just taken
+  // Round-off left between t and the end time is no step of its own.
+  if (sim->opt_.timeEnd - t < 1e-9 * sim->opt_.timeStep) {
+    PetscCall(TSSetConvergedReason(ts, TS_CONVERGED_TIME));
+    return 0;
+  }
   if (sim->opt_.cflMax <= 0) {
     // Fixed step: after a rejected (halved) step, grow back to the requested step by 20 % a step.
     PetscCall(TSSetTimeStep(ts, std::min(sim->opt_.timeStep, 1.2 * dt)));

@@ -112,3 +112,33 @@ TEST(ManufacturedSolution, SourceMatchesFiniteDifferencesOfTheExactFields) {
     EXPECT_NEAR(f[i], expected, 1e-5 * (1 + std::fabs(expected)));
   }
 }
+
+TEST(HricFaceValue, ADDerivativeMatchesFiniteDifferencesOnEveryBranch) {
+  std::mt19937 gen(3);
+  std::uniform_real_distribution<double> u01(0, 1), ug(-3, 3), uco(0, 1);
+  HricFaceValue h;
+  const double d[2] = {0.1, 0.03};
+  int checked = 0;
+  for (int sample = 0; sample < 2000; ++sample) {
+    const double x[5] = {u01(gen), u01(gen), ug(gen), ug(gen), uco(gen)};
+    ADReal v[5];
+    for (int k = 0; k < 5; ++k) v[k] = ADReal(5, k, x[k]);
+    const ADReal f = h.faceValue(v[0], v[1], &v[2], d, 2, 0.5, v[4]);
+    for (int k = 0; k < 5; ++k) {
+      double xp[5], xm[5];
+      std::copy(x, x + 5, xp);
+      std::copy(x, x + 5, xm);
+      const double e = 1e-7;
+      xp[k] += e;
+      xm[k] -= e;
+      const double fp = h.faceValue(xp[0], xp[1], &xp[2], d, 2, 0.5, xp[4]);
+      const double fm = h.faceValue(xm[0], xm[1], &xm[2], d, 2, 0.5, xm[4]);
+      const double f0 = h.faceValue(x[0], x[1], &x[2], d, 2, 0.5, x[4]);
+      // skip samples that straddle a switch: one-sided differences disagree there
+      if (std::fabs((fp - f0) - (f0 - fm)) > 1e-9) continue;
+      ++checked;
+      ASSERT_NEAR(f.dx(k), (fp - fm) / (2 * e), 1e-5 * (1 + std::fabs(f.dx(k)))) << "sample " << sample << " input " << k;
+    }
+  }
+  EXPECT_GT(checked, 5000);
+}

@@ -13,7 +13,7 @@ double DirectionalError(Simulation &sim) {
   PetscReal t, dt;
   TSGetTime(ts, &t);
   TSGetTimeStep(ts, &dt);
-  const double shift = 1.0 / dt, eps = 1e-6;
+  const double shift = 1.0 / dt, eps = 1e-7;
   VecDuplicate(U, &Udot);
   VecDuplicate(U, &V);
   VecDuplicate(U, &Up);
@@ -80,9 +80,10 @@ TEST(Jacobian, FreeSurfaceUpwindAndHric) {
     auto sim = test::Scene(kColumn + "-vof_scheme " + scheme);
     const double e = DirectionalError(*sim);
     PetscPrintf(PETSC_COMM_WORLD, "free surface, %s: relative error %g\n", scheme, e);
-    // Upwind is exact to round-off; HRIC's normalised-variable switches sit exactly at c = 0 and 1
-    // of the sharp initial interface, where a finite difference crosses them.
-    EXPECT_LT(e, std::string(scheme) == "upwind" ? 1e-7 : 1e-4) << scheme;
+    // Upwind is exact to round-off. HRIC is not differentiable in cells of exactly uniform fraction
+    // (c_A = c_U: every branch gives the same value but a different slope); there AD takes the
+    // upwind slope, a finite difference a mix, whatever its step (the error does not shrink with eps).
+    EXPECT_LT(e, std::string(scheme) == "upwind" ? 1e-7 : 2e-3) << scheme;
   }
 }
 
