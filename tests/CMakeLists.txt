@@ -8,21 +8,24 @@ function(holdfast_test name)
   target_link_libraries(${name} PRIVATE test_support)
 endfunction()
 
+# The same executable as a 1-rank test `name` and a 2-rank test `name_2ranks`.
+function(holdfast_mpi_test name exe)
+  add_test(NAME ${name} COMMAND ${exe} ${ARGN} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  add_test(NAME ${name}_2ranks COMMAND ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe $<TARGET_FILE:${exe}> ${ARGN}
+           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+endfunction()
+
 holdfast_test(unit_closures unit/test_closures.cpp)
 add_test(NAME unit_closures COMMAND unit_closures)
 
 holdfast_test(verify_jacobian verification/test_jacobian.cpp)
-add_test(NAME jacobian_1rank COMMAND verify_jacobian WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-add_test(NAME jacobian_2ranks COMMAND ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe $<TARGET_FILE:verify_jacobian>
-         WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+holdfast_mpi_test(jacobian verify_jacobian)
 
 holdfast_test(verify_mms verification/test_mms.cpp)
 add_test(NAME mms COMMAND verify_mms WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 
 holdfast_test(verify_tank verification/test_tank.cpp)
-add_test(NAME tank_at_rest COMMAND verify_tank WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-add_test(NAME tank_at_rest_2ranks COMMAND ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe $<TARGET_FILE:verify_tank>
-         WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+holdfast_mpi_test(tank_at_rest verify_tank)
 
 holdfast_test(verify_dambreak verification/test_dambreak.cpp)
 add_test(NAME dambreak COMMAND verify_dambreak WORKING_DIRECTORY ${CMAKE_BINARY_DIR})

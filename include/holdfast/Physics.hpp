@@ -56,6 +56,8 @@ public:
   virtual void initialState(const CellGeom &cell, double *U) const = 0;
   // Exact solution at x, t when the scene has one (verification); false otherwise.
   virtual bool exactSolution(const double *, double, double *) const { return false; }
+  // Courant number of a cell for a step dt, for the adaptive step (0: the physics has no transport).
+  virtual double cellCourant(const CellGeom &, const double *, double) const { return 0.0; }
   // Scalars monitored every step (CSV columns): a value per cell, reduced over the mesh.
   virtual std::vector<Monitor> monitors() const { return {}; }
   virtual void cellMonitors(const CellGeom &, const double *, double *) const {}

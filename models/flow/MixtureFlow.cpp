@@ -180,6 +180,13 @@ bool MixtureFlow::exactSolution(const double *x, double t, double *U) const {
   return true;
 }
 
+double MixtureFlow::cellCourant(const CellGeom &cell, const double *U, double dt) const {
+  // |u| dt sum(A) / (2 V): the cell-averaged face Courant number
+  double u2 = 0;
+  for (int k = 0; k < dim_; ++k) u2 += U[k] * U[k];
+  return std::sqrt(u2) * dt * 0.5 * cell.sumArea / cell.volume;
+}
+
 std::vector<Monitor> MixtureFlow::monitors() const {
   std::vector<Monitor> m = {{"kinetic_energy_J", Monitor::Sum}, {"max_speed_m_s", Monitor::Max}};
   if (ic_ >= 0) {

@@ -47,6 +47,7 @@ public:
     return {{ic_, 0.0, 1.0}};
   }
   std::vector<Monitor> monitors() const override;
+  double cellCourant(const CellGeom &cell, const double *U, double dt) const override;
   void cellMonitors(const CellGeom &cell, const double *U, double *values) const override;
 
   template <class S> void faceDifferencesT(const FaceGeom &f, const S *UL, const S *UR, S *delta) const;

@@ -270,32 +270,28 @@ PetscErrorCode Simulation::PostStep(TS ts) {
     PetscCall(TSSetConvergedReason(ts, TS_CONVERGED_TIME));
     return 0;
   }
+  const double remaining = sim->opt_.timeEnd - t; // this hook runs after TSAdapt: clip here
   if (sim->opt_.cflMax <= 0) {
     // Fixed step: after a rejected (halved) step, grow back to the requested step by 20 % a step.
-    PetscCall(TSSetTimeStep(ts, std::min(sim->opt_.timeStep, 1.2 * dt)));
+    PetscCall(TSSetTimeStep(ts, std::min(remaining, std::min(sim->opt_.timeStep, 1.2 * dt))));
     return 0;
   }
-  // Cell Courant number |u| dt sum(A)/(2V); the next step aims at cflMax, growing at most 20 %.
+  // The next step aims at the Courant number cflMax, growing at most 20 %.
   Vec U;
   PetscCall(TSGetSolution(ts, &U));
   const PetscScalar *u;
-  const int dim = sim->mesh_.dim;
   double cfl = 0;
   PetscCall(VecGetArrayRead(U, &u));
   for (PetscInt c = 0; c < sim->mesh_.numCells; ++c) {
     const PetscInt o = sim->assembler_->ownedIndex(c);
-    if (o < 0) continue;
-    double s = 0;
-    for (int k = 0; k < dim; ++k) s += u[o + k] * u[o + k];
-    const CellGeom &g = sim->mesh_.cells[c];
-    cfl = std::max(cfl, std::sqrt(s) * dt * 0.5 * g.sumArea / g.volume);
+    if (o >= 0) cfl = std::max(cfl, sim->physics_->cellCourant(sim->mesh_.cells[c], &u[o], dt));
   }
   PetscCall(VecRestoreArrayRead(U, &u));
   double gcfl;
   PetscCallMPI(MPI_Allreduce(&cfl, &gcfl, 1, MPI_DOUBLE, MPI_MAX, sim->comm_));
   double next = dt * std::min(1.2, gcfl > 0 ? sim->opt_.cflMax / gcfl : 1.2);
   if (sim->opt_.timeStepMax > 0) next = std::min(next, sim->opt_.timeStepMax);
-  PetscCall(TSSetTimeStep(ts, next));
+  PetscCall(TSSetTimeStep(ts, std::min(next, remaining)));
   return 0;
 }
 

@@ -46,27 +46,6 @@ TEST(HricFaceValue, CompressesASharpInterfaceAndFallsBackToUpwindAtHighCourant) 
   EXPECT_NEAR(h.faceValue(0.5, 1.0, grad, d, 2, 0.5, 0.9), 0.5, 1e-12);
 }
 
-TEST(HricFaceValue, ADDerivativeMatchesFiniteDifferences) {
-  HricFaceValue h;
-  const double d[2] = {0.1, 0.03};
-  const double x[5] = {0.3, 0.8, 2.0, 1.1, 0.2}; // cD, cA, grad, courant: inside the 2 cD branch
-  ADReal v[5];
-  for (int k = 0; k < 5; ++k) v[k] = ADReal(5, k, x[k]);
-  const ADReal f = h.faceValue(v[0], v[1], &v[2], d, 2, 0.5, v[4]);
-  for (int k = 0; k < 5; ++k) {
-    double xp[5], xm[5];
-    std::copy(x, x + 5, xp);
-    std::copy(x, x + 5, xm);
-    const double e = 1e-6;
-    xp[k] += e;
-    xm[k] -= e;
-    const double fd = (h.faceValue(xp[0], xp[1], &xp[2], d, 2, 0.5, xp[4]) -
-                       h.faceValue(xm[0], xm[1], &xm[2], d, 2, 0.5, xm[4])) /
-                      (2 * e);
-    EXPECT_NEAR(f.dx(k), fd, 1e-7 * (1 + std::fabs(fd))) << "input " << k;
-  }
-}
-
 TEST(MixtureProperties, LinearRules) {
   MixtureProperties m;
   m.twoPhase = true;
@@ -137,7 +116,8 @@ TEST(HricFaceValue, ADDerivativeMatchesFiniteDifferencesOnEveryBranch) {
       // skip samples that straddle a switch: one-sided differences disagree there
       if (std::fabs((fp - f0) - (f0 - fm)) > 1e-9) continue;
       ++checked;
-      ASSERT_NEAR(f.dx(k), (fp - fm) / (2 * e), 1e-5 * (1 + std::fabs(f.dx(k)))) << "sample " << sample << " input " << k;
+      ASSERT_NEAR(f.dx(k), (fp - fm) / (2 * e), 1e-5 * (1 + std::fabs(f.dx(k))))
+          << "sample " << sample << " input " << k;
     }
   }
   EXPECT_GT(checked, 5000);
