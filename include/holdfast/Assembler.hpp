@@ -43,6 +43,9 @@ private:
   std::vector<double> Q_;                         // per cell: nq*dim gradients
   std::vector<double> dQ_;                        // per cell: (nq*dim) x ((1 + nneigh) * nc)
   std::vector<size_t> dQOffset_;
+  std::vector<std::vector<PetscInt>> stencil_; // per owned cell: the cells its equations depend on, sorted
+  std::vector<double> rowBlock_;               // per owned cell: its Jacobian rows over its stencil
+  std::vector<size_t> rowOffset_;
 };
 
 } // namespace holdfast

@@ -54,6 +54,17 @@ struct Block {
   double &at(int row, int pos, int comp) { return values[(size_t)row * cells.size() * nc + pos * nc + comp]; }
 };
 
+// -log_view events: where the Jacobian's time goes.
+PetscLogEvent kGradientAD = 0, kFluxAD = 0, kInsert = 0;
+void RegisterEvents() {
+  if (kGradientAD) return;
+  PetscClassId id;
+  PetscClassIdRegister("holdfast", &id);
+  PetscLogEventRegister("HfGradientAD", id, &kGradientAD);
+  PetscLogEventRegister("HfFluxAD", id, &kFluxAD);
+  PetscLogEventRegister("HfMatInsert", id, &kInsert);
+}
+
 } // namespace
 
 Assembler::Assembler(Mesh &mesh, Physics &physics)
@@ -61,6 +72,7 @@ Assembler::Assembler(Mesh &mesh, Physics &physics)
       nq_(physics.numGradients()) {}
 
 PetscErrorCode Assembler::setUp() {
+  RegisterEvents();
   DM dm = mesh_.dm;
   const PetscInt n = mesh_.numCells;
   PetscSection local, global;
@@ -106,6 +118,24 @@ PetscErrorCode Assembler::setUp() {
   }
   Q_.assign((size_t)n * nq_ * dim_, 0.0);
   dQ_.assign(dQOffset_[n], 0.0);
+
+  // Jacobian stencil of each owned cell: itself, its neighbours and theirs (sorted).
+  stencil_.assign(n, {});
+  rowOffset_.assign(n + 1, 0);
+  for (PetscInt c = 0; c < n; ++c) {
+    if (ownedIndex_[c] >= 0) {
+      std::vector<PetscInt> &st = stencil_[c];
+      st.assign(1, c);
+      for (PetscInt a : neighbours_[c]) {
+        st.push_back(a);
+        for (PetscInt b : neighbours_[a]) st.push_back(b);
+      }
+      std::sort(st.begin(), st.end());
+      st.erase(std::unique(st.begin(), st.end()), st.end());
+    }
+    rowOffset_[c + 1] = rowOffset_[c] + stencil_[c].size() * nc_ * nc_;
+  }
+  rowBlock_.assign(rowOffset_[n], 0.0);
 
   // Gauge cell: the owned cell nearest the lower corner of the domain, the same on any rank count.
   pinCell_ = -1;
@@ -246,10 +276,11 @@ PetscErrorCode Assembler::residual(const StepContext &ctx, const PetscScalar *U,
 
 PetscErrorCode Assembler::jacobian(const StepContext &ctx, PetscReal shift, const PetscScalar *U,
                                    const PetscScalar *Udot, Mat J) {
+  PetscCall(PetscLogEventBegin(kGradientAD, 0, 0, 0, 0));
   gradientDerivatives(U, ctx);
+  PetscCall(PetscLogEventEnd(kGradientAD, 0, 0, 0, 0));
   const int qd = nq_ * dim_;
-  const int pinLocal = pinCell_ >= 0 ? (int)(localIndex_[pinCell_] + phys_.pinnedComponent()) : -1;
-  PetscCall(MatZeroEntries(J));
+  std::fill(rowBlock_.begin(), rowBlock_.end(), 0.0);
   Block blk;
   std::vector<ADReal> UL(nc_), UR(nc_), QL(qd), QR(qd), Fad(nc_), Udad(nc_);
   std::vector<PetscInt> rows(nc_), cols;
@@ -276,24 +307,21 @@ PetscErrorCode Assembler::jacobian(const StepContext &ctx, PetscReal shift, cons
           for (int j = 0; j < nc_; ++j) blk.at(r, pos[s], j) += a * row[s * nc_ + j];
       }
   };
+  // Adds sign * block to the rows of owned cell c, kept densely over c's stencil until the end.
   auto insert = [&](PetscInt c, double sign) -> PetscErrorCode {
     if (ownedIndex_[c] < 0) return 0;
-    for (int k = 0; k < nc_; ++k) {
-      rows[k] = localIndex_[c] + k;
-      if (rows[k] == pinLocal) rows[k] = -1;
+    const std::vector<PetscInt> &st = stencil_[c];
+    const size_t width = st.size() * nc_;
+    double *rowsOfC = &rowBlock_[rowOffset_[c]];
+    for (size_t s = 0; s < blk.cells.size(); ++s) {
+      const size_t p = std::lower_bound(st.begin(), st.end(), blk.cells[s]) - st.begin();
+      for (int r = 0; r < nc_; ++r)
+        for (int j = 0; j < nc_; ++j) rowsOfC[r * width + p * nc_ + j] += sign * blk.at(r, (int)s, j);
     }
-    cols.resize(blk.cells.size() * nc_);
-    for (size_t s = 0; s < blk.cells.size(); ++s)
-      for (int j = 0; j < nc_; ++j) cols[s * nc_ + j] = localIndex_[blk.cells[s]] + j;
-    if (sign != 1.0)
-      for (double &v : blk.values) v *= sign;
-    PetscCall(MatSetValuesLocal(J, nc_, rows.data(), (PetscInt)cols.size(), cols.data(), blk.values.data(),
-                                ADD_VALUES));
-    if (sign != 1.0)
-      for (double &v : blk.values) v *= sign;
     return 0;
   };
 
+  PetscCall(PetscLogEventBegin(kFluxAD, 0, 0, 0, 0)); // faces and cells, insertion included
   for (const FaceGeom &f : mesh_.faces) {
     const PetscInt L = f.left, R = f.right;
     const bool ownL = ownedIndex_[L] >= 0, ownR = R >= 0 && ownedIndex_[R] >= 0;
@@ -358,19 +386,31 @@ PetscErrorCode Assembler::jacobian(const StepContext &ctx, PetscReal shift, cons
     PetscCall(insert(c, 1.0));
   }
 
+  PetscCall(PetscLogEventEnd(kFluxAD, 0, 0, 0, 0));
   if (pinCell_ >= 0) {
+    // The gauge row replaces the pinned component's equation.
     const int ip = phys_.pinnedComponent();
     const double *u = cellState(U, pinCell_);
     for (int k = 0; k < nc_; ++k) UL[k] = ADReal(nc_, k, u[k]);
     phys_.pinResidual(mesh_.cells[pinCell_], UL.data(), ctx, Fad.data());
-    PetscInt row = pinLocal, cidx[8];
-    double vals[8];
-    for (int j = 0; j < nc_; ++j) {
-      cidx[j] = localIndex_[pinCell_] + j;
-      vals[j] = Fad[ip].dx(j);
-    }
-    PetscCall(MatSetValuesLocal(J, 1, &row, nc_, cidx, vals, ADD_VALUES));
+    const std::vector<PetscInt> &st = stencil_[pinCell_];
+    const size_t width = st.size() * nc_, p = std::lower_bound(st.begin(), st.end(), pinCell_) - st.begin();
+    double *row = &rowBlock_[rowOffset_[pinCell_] + ip * width];
+    std::fill(row, row + width, 0.0);
+    for (int j = 0; j < nc_; ++j) row[p * nc_ + j] = Fad[ip].dx(j);
   }
+  // One insertion per owned cell, over exactly the preallocated pattern.
+  PetscCall(PetscLogEventBegin(kInsert, 0, 0, 0, 0));
+  for (PetscInt c = 0; c < mesh_.numCells; ++c) {
+    if (ownedIndex_[c] < 0) continue;
+    for (int k = 0; k < nc_; ++k) rows[k] = localIndex_[c] + k;
+    cols.clear();
+    for (PetscInt sc : stencil_[c])
+      for (int j = 0; j < nc_; ++j) cols.push_back(localIndex_[sc] + j);
+    PetscCall(MatSetValuesLocal(J, nc_, rows.data(), (PetscInt)cols.size(), cols.data(),
+                                &rowBlock_[rowOffset_[c]], INSERT_VALUES));
+  }
+  PetscCall(PetscLogEventEnd(kInsert, 0, 0, 0, 0));
   PetscCall(MatAssemblyBegin(J, MAT_FINAL_ASSEMBLY));
   PetscCall(MatAssemblyEnd(J, MAT_FINAL_ASSEMBLY));
   return 0;
@@ -393,19 +433,11 @@ PetscErrorCode Assembler::createMatrix(Mat *J) {
   PetscCall(MatSetLocalToGlobalMapping(P, l2g, l2g));
   PetscCall(MatSetUp(P));
   std::vector<PetscInt> rows(nc_), cols;
-  std::vector<PetscInt> stencil;
   std::vector<double> zeros;
   for (PetscInt c = 0; c < mesh_.numCells; ++c) {
     if (ownedIndex_[c] < 0) continue;
-    stencil.assign(1, c);
-    for (PetscInt a : neighbours_[c]) {
-      stencil.push_back(a);
-      for (PetscInt b : neighbours_[a]) stencil.push_back(b);
-    }
-    std::sort(stencil.begin(), stencil.end());
-    stencil.erase(std::unique(stencil.begin(), stencil.end()), stencil.end());
     cols.clear();
-    for (PetscInt s : stencil)
+    for (PetscInt s : stencil_[c])
       for (int j = 0; j < nc_; ++j) cols.push_back(localIndex_[s] + j);
     for (int k = 0; k < nc_; ++k) rows[k] = localIndex_[c] + k;
     zeros.assign(rows.size() * cols.size(), 0.0);
