@@ -21,9 +21,9 @@ struct Layout {
     components += ncomp;
     return fields.back().offset;
   }
-  int offsetOf(const std::string &name) const {
-    for (const auto &f : fields)
-      if (f.name == name) return f.offset;
+  int indexOf(const std::string &name) const {
+    for (size_t f = 0; f < fields.size(); ++f)
+      if (fields[f].name == name) return (int)f;
     return -1;
   }
 };

@@ -20,7 +20,8 @@ PetscErrorCode SetSolverDefaults(const Layout &layout) {
   PetscCall(SetDefault("-ksp_gmres_restart", "100"));
   PetscBool pcSet;
   PetscCall(PetscOptionsHasName(NULL, NULL, "-pc_type", &pcSet));
-  if (pcSet) return 0;
+  const int ip = layout.indexOf("pressure");
+  if (pcSet || ip < 0) return 0; // the user's choice, or no saddle point: PETSc's defaults
   // Velocity-pressure Schur complement with the SIMPLE approximation A11 - A10 diag(A00)^-1 A01
   // (selfp), both blocks on BoomerAMG. With a free surface the water fraction joins the velocity
   // block, so the pressure Schur complement stays the only saddle-point split.
@@ -28,15 +29,21 @@ PetscErrorCode SetSolverDefaults(const Layout &layout) {
   PetscCall(SetDefault("-pc_fieldsplit_type", "schur"));
   PetscCall(SetDefault("-pc_fieldsplit_schur_fact_type", "lower"));
   PetscCall(SetDefault("-pc_fieldsplit_schur_precondition", "selfp"));
-  // A split of one field keeps the field's name (-fieldsplit_pressure_); the velocity+water split is "0".
-  const char *momentum = layout.fields.size() == 2 ? "-fieldsplit_velocity_" : "-fieldsplit_0_";
-  if (layout.fields.size() > 2) {
-    PetscCall(SetDefault("-pc_fieldsplit_0_fields", "0,2"));
-    PetscCall(SetDefault("-pc_fieldsplit_1_fields", "1"));
+  // Two splits: pressure, and every other field together ("velocity" alone keeps its name, a
+  // group of fields is split "0"). A split of one field keeps the field's name: -fieldsplit_pressure_.
+  std::string others;
+  for (size_t f = 0; f < layout.fields.size(); ++f)
+    if ((int)f != ip) others += (others.empty() ? "" : ",") + std::to_string(f);
+  const bool grouped = layout.fields.size() > 2;
+  if (grouped) {
+    PetscCall(SetDefault("-pc_fieldsplit_0_fields", others.c_str()));
+    PetscCall(SetDefault("-pc_fieldsplit_1_fields", std::to_string(ip).c_str()));
   }
-  const std::string m(momentum);
+  const std::string m =
+      grouped ? "-fieldsplit_0_" : "-fieldsplit_" + layout.fields[ip == 0 ? 1 : 0].name + "_";
   PetscCall(SetDefault((m + "ksp_type").c_str(), "preonly"));
-  PetscCall(SetDefault((m + "pc_type").c_str(), layout.fields.size() == 2 ? "hypre" : "bjacobi"));
+  // AMG for a vector Laplacian-like block; block Jacobi/ILU once transported fractions join it.
+  PetscCall(SetDefault((m + "pc_type").c_str(), grouped ? "bjacobi" : "hypre"));
   PetscCall(SetDefault("-fieldsplit_pressure_ksp_type", "preonly"));
   PetscCall(SetDefault("-fieldsplit_pressure_pc_type", "hypre"));
   return 0;
