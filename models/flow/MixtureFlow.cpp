@@ -16,6 +16,8 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, bool freeSur
   m->layout_.add("velocity", dim);
   m->ip_ = m->layout_.add("pressure", 1);
   if (freeSurface) m->ic_ = m->layout_.add("water", 1);
+  PetscCheck(m->layout_.components <= kMaxComponents, comm, PETSC_ERR_SUP,
+             "MixtureFlow holds at most %d unknowns", kMaxComponents);
   MixtureProperties &mix = m->mix_;
   mix.twoPhase = freeSurface;
   m->gravity_[dim - 1] = freeSurface ? -9.81 : 0.0;

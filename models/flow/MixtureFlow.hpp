@@ -24,6 +24,7 @@ namespace holdfast {
 
 class MixtureFlow : public PhysicsT<MixtureFlow> {
 public:
+  static constexpr int kMaxComponents = 8; // size of the boundary-state buffers
   // Reads the -flow_*, -vof_*, -mms_*, -ic_* and -bc_<region>_* options.
   static PetscErrorCode create(MPI_Comm comm, const Mesh &mesh, bool freeSurface,
                                std::unique_ptr<Physics> *physics);

@@ -53,7 +53,7 @@ template <class S>
 void MixtureFlow::boundaryDifferencesT(const FaceGeom &f, const CellGeom &, const S *UP,
                                        const StepContext &ctx, S *delta) const {
   const int nc = layout_.components;
-  S UB[8];
+  S UB[kMaxComponents];
   boundaryState(f, UP, ctx, UB);
   for (int k = 0; k < nc; ++k) delta[k] = UB[k] - UP[k];
   delta[nc] = UB[ip_] - UP[ip_] - mix_.rho(water(UP)) * gravityDot(f.d);
@@ -129,7 +129,7 @@ void MixtureFlow::boundaryFluxT(const FaceGeom &f, const CellGeom &c, const S *U
                                 const StepContext &ctx, S *F) const {
   const int nc = layout_.components, dim = dim_;
   const BoundaryCondition &bc = bcs_[f.region];
-  S UB[8];
+  S UB[kMaxComponents];
   boundaryState(f, UP, ctx, UB);
   const double *n = f.n, *d = f.d, dist = f.dist;
   double dperp = 0;

@@ -118,6 +118,17 @@ PetscErrorCode Assembler::setUp() {
   }
   Q_.assign((size_t)n * nq_ * dim_, 0.0);
   dQ_.assign(dQOffset_[n], 0.0);
+  // The AD seeds of a face (both cells' unknowns and gradients) and of a cell's gradients (itself and
+  // its neighbours) must fit the fixed derivative capacity.
+  size_t maxNeighbours = 0;
+  for (PetscInt c = 0; c < n; ++c) maxNeighbours = std::max(maxNeighbours, neighbours_[c].size());
+  PetscCheck(
+      2 * (nc_ + nq_ * dim_) <= kMaxDerivatives && (int)(1 + maxNeighbours) * nc_ <= kMaxDerivatives &&
+          maxNeighbours < 32,
+      PETSC_COMM_SELF, PETSC_ERR_SUP,
+      "%d unknowns per cell with %d gradient quantities and up to %d neighbours exceed the AD capacity of %d "
+      "derivatives (holdfast/AD.hpp)",
+      nc_, nq_, (int)maxNeighbours, kMaxDerivatives);
 
   // Jacobian stencil of each owned cell: itself, its neighbours and theirs (sorted).
   stencil_.assign(n, {});
