@@ -99,6 +99,7 @@ PetscErrorCode Simulation::setUpSolver() {
   PetscCall(TSSetMaxSteps(ts_, opt_.maxSteps));
   PetscCall(TSSetExactFinalTime(ts_, TS_EXACTFINALTIME_MATCHSTEP));
   PetscCall(TSSetMaxSNESFailures(ts_, -1)); // a failed Newton solve rejects the step; TSAdapt retries smaller
+  PetscCall(TSSetErrorIfStepFails(ts_, PETSC_FALSE)); // run() reports it, after saving the last good state
   PetscCall(TSMonitorSet(ts_, Monitor, this, NULL));
   PetscCall(TSSetPostStep(ts_, PostStep));
   PetscCall(TSSetApplicationContext(ts_, this));
@@ -317,10 +318,12 @@ PetscErrorCode Simulation::Monitor(TS ts, PetscInt step, PetscReal time, Vec U, 
   sim->lastKrylov_ = krylov;
   if (step == 0) {
     sim->wallStart_ = now;
+    const std::string path = sim->opt_.outputDir + "/series.csv";
+    int opened = 1;
+    if (!rank) opened = (sim->csv_ = fopen(path.c_str(), "w")) != nullptr;
+    PetscCallMPI(MPI_Bcast(&opened, 1, MPI_INT, 0, sim->comm_));
+    PetscCheck(opened, sim->comm_, PETSC_ERR_FILE_OPEN, "Cannot write %s", path.c_str());
     if (!rank) {
-      const std::string path = sim->opt_.outputDir + "/series.csv";
-      sim->csv_ = fopen(path.c_str(), "w");
-      PetscCheck(sim->csv_, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot write %s", path.c_str());
       fprintf(sim->csv_, "step,time_s,dt_s,newton_its,krylov_its,rejected_steps,wall_s");
       for (const auto &m : names) fprintf(sim->csv_, ",%s", m.name.c_str());
       fprintf(sim->csv_, "\n");
@@ -343,7 +346,9 @@ PetscErrorCode Simulation::Monitor(TS ts, PetscInt step, PetscReal time, Vec U, 
   }
   sim->rejected_ = rejected;
   sim->lastWall_ = now;
-  const bool last = time >= sim->opt_.timeEnd * (1 - 1e-12);
+  TSConvergedReason reason;
+  PetscCall(TSGetConvergedReason(ts, &reason));
+  const bool last = time >= sim->opt_.timeEnd * (1 - 1e-12) || reason != TS_CONVERGED_ITERATING;
   if (step == 0 || (sim->opt_.outputInterval > 0 && time >= sim->nextOutput_ - 1e-12 * sim->opt_.timeEnd) ||
       last) {
     PetscCall(WriteSnapshot(sim->mesh_, *sim->physics_, *sim->assembler_, U, time, sim->snapshot_,
@@ -373,6 +378,13 @@ PetscErrorCode Simulation::run() {
   PetscCall(TSSolve(ts_, U_));
   TSConvergedReason reason;
   PetscCall(TSGetConvergedReason(ts_, &reason));
+  if (reason < 0) { // keep the last accepted state (TS restores it after a rejected step)
+    PetscReal t;
+    PetscCall(TSGetTime(ts_, &t));
+    PetscCall(WriteSnapshot(mesh_, *physics_, *assembler_, U_, t, snapshot_, opt_.outputDir));
+    snapshots_.push_back({snapshot_++, t});
+    if (!rank) PetscCall(WriteXdmf(opt_.outputDir, snapshots_, mesh_.dim));
+  }
   PetscCheck(reason >= 0, comm_, PETSC_ERR_NOT_CONVERGED,
              "Time stepping failed: %s (output written so far is kept in %s)", TSConvergedReasons[reason],
              opt_.outputDir.c_str());

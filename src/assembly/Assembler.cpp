@@ -120,8 +120,10 @@ PetscErrorCode Assembler::setUp() {
   dQ_.assign(dQOffset_[n], 0.0);
   // The AD seeds of a face (both cells' unknowns and gradients) and of a cell's gradients (itself and
   // its neighbours) must fit the fixed derivative capacity.
-  size_t maxNeighbours = 0;
-  for (PetscInt c = 0; c < n; ++c) maxNeighbours = std::max(maxNeighbours, neighbours_[c].size());
+  unsigned long localMax = 0, maxNeighbours;
+  for (PetscInt c = 0; c < n; ++c) localMax = std::max(localMax, (unsigned long)neighbours_[c].size());
+  PetscCallMPI(MPI_Allreduce(&localMax, &maxNeighbours, 1, MPI_UNSIGNED_LONG, MPI_MAX,
+                             PetscObjectComm((PetscObject)dm)));
   PetscCheck(
       2 * (nc_ + nq_ * dim_) <= kMaxDerivatives && (int)(1 + maxNeighbours) * nc_ <= kMaxDerivatives &&
           maxNeighbours < 32,
@@ -429,8 +431,9 @@ PetscErrorCode Assembler::jacobian(const StepContext &ctx, PetscReal shift, cons
 
 PetscErrorCode Assembler::createMatrix(Mat *J) {
   DM dm = mesh_.dm;
-  PetscCall(DMSetMatrixPreallocateSkip(dm, PETSC_TRUE));
+  PetscCall(DMSetMatrixPreallocateSkip(dm, PETSC_TRUE)); // preallocated below, for the two-ring stencil
   PetscCall(DMCreateMatrix(dm, J));
+  PetscCall(DMSetMatrixPreallocateSkip(dm, PETSC_FALSE));
   ISLocalToGlobalMapping l2g;
   PetscCall(DMGetLocalToGlobalMapping(dm, &l2g));
   PetscCall(MatSetLocalToGlobalMapping(*J, l2g, l2g));

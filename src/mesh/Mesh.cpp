@@ -33,13 +33,16 @@ PetscErrorCode EnsureMeshFile(MPI_Comm comm, bool *fromFile) {
     const std::string geo = file.substr(0, file.size() - 4) + ".geo";
     PetscCheck(access(geo.c_str(), R_OK) == 0, comm, PETSC_ERR_FILE_OPEN,
                "Mesh file %s does not exist, and there is no %s to mesh it from", file.c_str(), geo.c_str());
+    // Mesh into a temporary file and rename on success, so an interrupted gmsh leaves no partial mesh.
+    const std::string tmp = file + ".tmp.msh";
+    const std::string cmd = "gmsh -v 1 -3 -format msh41 -o '" + tmp + "' '" + geo + "' > /dev/null";
+    int status = 0;
     if (!rank) {
       PetscCall(PetscPrintf(PETSC_COMM_SELF, "holdfast: meshing %s with gmsh\n", geo.c_str()));
-      const std::string cmd = "gmsh -v 1 -3 -format msh41 -o '" + file + "' '" + geo + "' > /dev/null";
-      PetscCheck(std::system(cmd.c_str()) == 0, PETSC_COMM_SELF, PETSC_ERR_LIB, "gmsh failed: %s",
-                 cmd.c_str());
+      status = std::system(cmd.c_str()) == 0 && std::rename(tmp.c_str(), file.c_str()) == 0;
     }
-    PetscCallMPI(MPI_Barrier(comm));
+    PetscCallMPI(MPI_Bcast(&status, 1, MPI_INT, 0, comm));
+    PetscCheck(status, comm, PETSC_ERR_LIB, "gmsh failed: %s", cmd.c_str());
     ok = access(file.c_str(), R_OK) == 0;
   }
   PetscCheck(ok, comm, PETSC_ERR_FILE_OPEN, "Mesh file %s does not exist", file.c_str());
@@ -129,6 +132,7 @@ PetscErrorCode CreateMesh(MPI_Comm comm, Mesh *mesh) {
   if (!simplexSet && !fromFile) PetscCall(PetscOptionsSetValue(NULL, "-dm_plex_simplex", "0"));
   DM dm;
   PetscCall(DMCreate(comm, &dm));
+  mesh->dm = dm; // owned by the mesh from here on, so an error below leaks nothing
   PetscCall(DMSetType(dm, DMPLEX));
   PetscCall(DMSetBasicAdjacency(dm, PETSC_TRUE, PETSC_FALSE)); // finite-volume (face) adjacency
   PetscCall(DMSetFromOptions(dm));
@@ -143,7 +147,7 @@ PetscErrorCode CreateMesh(MPI_Comm comm, Mesh *mesh) {
       PetscCall(DMPlexDistributeOverlap(dm, 2 - overlap, NULL, &odm));
       if (odm) {
         PetscCall(DMDestroy(&dm));
-        dm = odm;
+        dm = mesh->dm = odm;
       }
     }
   }
@@ -222,6 +226,8 @@ PetscErrorCode CreateMesh(MPI_Comm comm, Mesh *mesh) {
   }
 
   // Faces.
+  int unnamed = 0; // a boundary face outside every named region (checked on all ranks below)
+  double unnamedAt[3] = {0, 0, 0};
   mesh->cellFaces.assign(nCells, {});
   for (PetscInt f = fStart; f < fEnd; ++f) {
     PetscInt ns;
@@ -266,17 +272,23 @@ PetscErrorCode CreateMesh(MPI_Comm comm, Mesh *mesh) {
         }
       } else
         PetscCall(BoxRegion(g.x, mesh->lower, mesh->upper, (int)dim, &g.region));
-      PetscCheck(g.region >= 0, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONG,
-                 "Boundary face %" PetscInt_FMT
-                 " at (%g, %g, %g) belongs to no named boundary region; give every "
-                 "boundary a Gmsh physical name",
-                 f, g.x[0], g.x[1], g.x[2]);
+      if (g.region < 0 && !unnamed) {
+        unnamed = 1;
+        for (int k = 0; k < 3; ++k) unnamedAt[k] = g.x[k];
+      }
     }
     const int id = (int)mesh->faces.size();
     mesh->faces.push_back(g);
     for (PetscInt s = 0; s < ns; ++s)
       if (mesh->level[supp[s]] <= 1) mesh->cellFaces[supp[s]].push_back(id);
   }
+  int anyUnnamed;
+  PetscCallMPI(MPI_Allreduce(&unnamed, &anyUnnamed, 1, MPI_INT, MPI_MAX, comm));
+  PetscCheck(
+      !anyUnnamed, comm, PETSC_ERR_ARG_WRONG,
+      "A boundary face (on some rank; here at (%g, %g, %g)) belongs to no named boundary region; give every "
+      "boundary a Gmsh physical name",
+      unnamedAt[0], unnamedAt[1], unnamedAt[2]);
   for (PetscInt c = 0; c < nCells; ++c) {
     CellGeom &cg = mesh->cells[c];
     for (int id : mesh->cellFaces[c]) {

@@ -61,5 +61,17 @@ for flag in (["-snes_mf_operator"], ["-snes_fd_color"]):
                      ["-snes_converged_reason"])
     check(f"{flag[0]} runs and converges", code == 0 and "DIVERGED" not in text and "CONVERGED" in text, text)
 
+# A solve that cannot converge: steps are rejected, the run stops with a message and a non-zero exit,
+# and what was written (series, snapshots of accepted states) stays, without NaN.
+code, text = run("-holdfast_physics free-surface -dm_plex_box_faces 12,8 -dm_plex_box_upper 0.285,0.171 "
+                 "-ic_water_box 0,0.057,0,0.114 -holdfast_dt 5e-3 -holdfast_time_end 0.1 -pc_type lu "
+                 "-snes_max_it 2 -ts_max_reject 3 -holdfast_quiet".split(), "failing")
+series = open(os.path.join(work, "failing", "series.csv")).read() if os.path.exists(os.path.join(work, "failing", "series.csv")) else ""
+snaps = [f for f in os.listdir(os.path.join(work, "failing")) if f.startswith("cells.")] if series else []
+check("failed solve: rejected steps, clear message, output kept, no NaN",
+      code != 0 and "Time stepping failed" in text and series.count("\n") >= 2 and "nan" not in series.lower()
+      and len(snaps) >= 2 and all("nan" not in open(os.path.join(work, "failing", f)).read().lower() for f in snaps),
+      text)
+
 print(f"{passed} passed, {failed} failed")
 sys.exit(1 if failed else 0)
