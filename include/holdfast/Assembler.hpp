@@ -40,6 +40,7 @@ private:
   std::vector<PetscInt> localIndex_, ownedIndex_;
   std::vector<std::vector<PetscInt>> neighbours_; // per cell, the other cell of each interior face
   std::vector<double> minv_;                      // per cell and quantity: inverse LSQ matrix (dim x dim)
+  std::vector<double> gradientSums_;              // per cell: sum_f w d delta, before the inverse
   std::vector<double> Q_;                         // per cell: nq*dim gradients
   std::vector<double> dQ_;                        // per cell: (nq*dim) x ((1 + nneigh) * nc)
   std::vector<size_t> dQOffset_;

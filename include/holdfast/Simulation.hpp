@@ -46,7 +46,7 @@ public:
 private:
   PetscErrorCode setUpSection();
   PetscErrorCode setUpSolver();
-  PetscErrorCode writeSnapshot(double time);
+  PetscErrorCode writeSnapshot(Vec U, double time);
   static PetscErrorCode Monitor(TS, PetscInt, PetscReal, Vec, void *);
   static PetscErrorCode PostStep(TS);
   static PetscErrorCode ProjectIntoBounds(SNESLineSearch, Vec, Vec, PetscBool *, void *);

@@ -351,13 +351,20 @@ PetscErrorCode Simulation::Monitor(TS ts, PetscInt step, PetscReal time, Vec U, 
   const bool last = time >= sim->opt_.timeEnd * (1 - 1e-12) || reason != TS_CONVERGED_ITERATING;
   if (step == 0 || (sim->opt_.outputInterval > 0 && time >= sim->nextOutput_ - 1e-12 * sim->opt_.timeEnd) ||
       last) {
-    PetscCall(WriteSnapshot(sim->mesh_, *sim->physics_, *sim->assembler_, U, time, sim->snapshot_,
-                            sim->opt_.outputDir));
-    sim->snapshots_.push_back({sim->snapshot_++, time});
-    if (!rank) PetscCall(WriteXdmf(sim->opt_.outputDir, sim->snapshots_, sim->mesh_.dim));
+    PetscCall(sim->writeSnapshot(U, time));
     while (sim->opt_.outputInterval > 0 && sim->nextOutput_ <= time + 1e-12 * sim->opt_.timeEnd)
       sim->nextOutput_ += sim->opt_.outputInterval;
   }
+  return 0;
+}
+
+// Cell CSV and HDF5 of U, and the XDMF series over all snapshots so far.
+PetscErrorCode Simulation::writeSnapshot(Vec U, double time) {
+  PetscCall(WriteSnapshot(mesh_, *physics_, *assembler_, U, time, snapshot_, opt_.outputDir));
+  snapshots_.push_back({snapshot_++, time});
+  PetscMPIInt rank;
+  PetscCallMPI(MPI_Comm_rank(comm_, &rank));
+  if (!rank) PetscCall(WriteXdmf(opt_.outputDir, snapshots_, mesh_.dim));
   return 0;
 }
 
@@ -381,9 +388,7 @@ PetscErrorCode Simulation::run() {
   if (reason < 0) { // keep the last accepted state (TS restores it after a rejected step)
     PetscReal t;
     PetscCall(TSGetTime(ts_, &t));
-    PetscCall(WriteSnapshot(mesh_, *physics_, *assembler_, U_, t, snapshot_, opt_.outputDir));
-    snapshots_.push_back({snapshot_++, t});
-    if (!rank) PetscCall(WriteXdmf(opt_.outputDir, snapshots_, mesh_.dim));
+    PetscCall(writeSnapshot(U_, t));
   }
   PetscCheck(reason >= 0, comm_, PETSC_ERR_NOT_CONVERGED,
              "Time stepping failed: %s (output written so far is kept in %s)", TSConvergedReasons[reason],

@@ -180,7 +180,8 @@ PetscErrorCode Assembler::setUp() {
 void Assembler::gradients(const PetscScalar *U, const StepContext &ctx) {
   const PetscInt n = mesh_.numCells;
   const int qd = nq_ * dim_;
-  std::vector<double> acc((size_t)n * qd, 0.0), delta(nq_);
+  std::vector<double> &acc = gradientSums_, delta(nq_);
+  acc.assign((size_t)n * qd, 0.0); // kept between calls: no allocation per residual
   for (const FaceGeom &f : mesh_.faces) {
     const double w = 1.0 / (f.dist * f.dist);
     if (f.right >= 0)
@@ -334,7 +335,7 @@ PetscErrorCode Assembler::jacobian(const StepContext &ctx, PetscReal shift, cons
     return 0;
   };
 
-  PetscCall(PetscLogEventBegin(kFluxAD, 0, 0, 0, 0)); // faces and cells, insertion included
+  PetscCall(PetscLogEventBegin(kFluxAD, 0, 0, 0, 0)); // face and cell AD with the chain rule
   for (const FaceGeom &f : mesh_.faces) {
     const PetscInt L = f.left, R = f.right;
     const bool ownL = ownedIndex_[L] >= 0, ownR = R >= 0 && ownedIndex_[R] >= 0;

@@ -111,11 +111,10 @@ PetscErrorCode BoxRegion(const double *xf, const double *lo, const double *hi, i
   for (int k = 0; k < dim && *region < 0; ++k) {
     const double L = hi[k] - lo[k];
     // index into {left,right,(front,back),bottom,top}
-    const int axis = dim == 2 ? k : (k == 0 ? 0 : (k == 1 ? 1 : 2));
     if (std::fabs(xf[k] - lo[k]) < tol * L)
-      *region = 2 * axis;
+      *region = 2 * k;
     else if (std::fabs(xf[k] - hi[k]) < tol * L)
-      *region = 2 * axis + 1;
+      *region = 2 * k + 1;
   }
   return 0;
 }
