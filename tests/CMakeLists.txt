@@ -38,3 +38,6 @@ add_test(NAME cavity_ghia COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/c
          $<TARGET_FILE:holdfast> ${CMAKE_SOURCE_DIR} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 add_test(NAME dambreak_3d_2ranks COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_dambreak3d.py
          $<TARGET_FILE:holdfast> ${CMAKE_SOURCE_DIR} ${MPIEXEC_EXECUTABLE} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+
+holdfast_test(verify_simple verification/test_simple.cpp)
+holdfast_mpi_test(simple_vs_newton verify_simple)

@@ -3,6 +3,7 @@
 #include "holdfast/Assembler.hpp"
 #include "holdfast/Mesh.hpp"
 #include "holdfast/Physics.hpp"
+#include "holdfast/SimpleSolver.hpp"
 #include <memory>
 #include <petscts.h>
 #include <string>
@@ -56,6 +57,7 @@ private:
   Mesh mesh_;
   std::unique_ptr<Physics> physics_;
   std::unique_ptr<Assembler> assembler_;
+  std::unique_ptr<SimpleSolver> simple_; // -holdfast_driver simple
   TS ts_ = nullptr;
   Vec U_ = nullptr;
   Mat J_ = nullptr;

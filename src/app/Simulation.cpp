@@ -1,6 +1,7 @@
 #include "holdfast/Simulation.hpp"
 #include "holdfast/Output.hpp"
 #include "holdfast/Xdmf.hpp"
+#include "holdfast/SimpleSolver.hpp"
 #include "holdfast/SolverDefaults.hpp"
 #include "models/Registry.hpp"
 #include <cmath>
@@ -107,7 +108,19 @@ PetscErrorCode Simulation::setUpSolver() {
   PetscCall(TSGetAdapt(ts_, &adapt));
   PetscCall(TSAdaptSetType(adapt, TSADAPTNONE));
   PetscCall(TSSetFromOptions(ts_));
-  if (!physics_->bounds().empty()) {
+  const char *drivers[] = {"monolithic", "simple"};
+  PetscInt driver = 0;
+  PetscOptionsBegin(comm_, NULL, "Driver", "holdfast");
+  PetscCall(PetscOptionsEList("-holdfast_driver",
+                              "Nonlinear solver of each step: monolithic Newton-Krylov, or segregated SIMPLE",
+                              NULL, drivers, 2, drivers[driver], &driver, NULL));
+  PetscOptionsEnd();
+  if (driver == 1) {
+    SNES snes;
+    PetscCall(TSGetSNES(ts_, &snes));
+    simple_ = std::make_unique<SimpleSolver>(physics_->layout(), physics_->bounds());
+    PetscCall(simple_->attach(snes));
+  } else if (!physics_->bounds().empty()) {
     SNES snes;
     SNESLineSearch ls;
     PetscCall(TSGetSNES(ts_, &snes));
@@ -305,6 +318,7 @@ PetscErrorCode Simulation::Monitor(TS ts, PetscInt step, PetscReal time, Vec U, 
   PetscCall(TSGetTimeStep(ts, &dt));
   PetscCall(TSGetSNESIterations(ts, &newton));
   PetscCall(TSGetKSPIterations(ts, &krylov));
+  if (sim->simple_) krylov += sim->simple_->krylovIterations();
   PetscCall(TSGetStepRejections(ts, &rejected));
   std::vector<double> mon;
   PetscCall(sim->monitorValues(U, &mon));
