@@ -25,6 +25,7 @@ public:
   SimpleSolver(const Layout &layout, std::vector<Physics::Bound> bounds)
       : layout_(layout), bounds_(std::move(bounds)) {}
   ~SimpleSolver();
+  PetscErrorCode readOptions(MPI_Comm comm);
   // Turns snes (whose function and Jacobian the TS has set) into a SIMPLE solver.
   PetscErrorCode attach(SNES snes);
   PetscInt krylovIterations() const { return krylov_; } // all sub-solves, since the start

@@ -115,11 +115,13 @@ PetscErrorCode Simulation::setUpSolver() {
                               "Nonlinear solver of each step: monolithic Newton-Krylov, or segregated SIMPLE",
                               NULL, drivers, 2, drivers[driver], &driver, NULL));
   PetscOptionsEnd();
+  auto simple = std::make_unique<SimpleSolver>(physics_->layout(), physics_->bounds());
+  PetscCall(simple->readOptions(comm_)); // checked and listed in -help whichever driver runs
   if (driver == 1) {
     SNES snes;
     PetscCall(TSGetSNES(ts_, &snes));
-    simple_ = std::make_unique<SimpleSolver>(physics_->layout(), physics_->bounds());
-    PetscCall(simple_->attach(snes));
+    PetscCall(simple->attach(snes));
+    simple_ = std::move(simple);
   } else if (!physics_->bounds().empty()) {
     SNES snes;
     SNESLineSearch ls;
@@ -399,14 +401,18 @@ PetscErrorCode Simulation::run() {
   PetscCall(TSSolve(ts_, U_));
   TSConvergedReason reason;
   PetscCall(TSGetConvergedReason(ts_, &reason));
+  SNESConvergedReason snesReason = SNES_CONVERGED_ITERATING;
   if (reason < 0) { // keep the last accepted state (TS restores it after a rejected step)
+    SNES snes;
+    PetscCall(TSGetSNES(ts_, &snes));
+    PetscCall(SNESGetConvergedReason(snes, &snesReason));
     PetscReal t;
     PetscCall(TSGetTime(ts_, &t));
     PetscCall(writeSnapshot(U_, t));
   }
   PetscCheck(reason >= 0, comm_, PETSC_ERR_NOT_CONVERGED,
-             "Time stepping failed: %s (output written so far is kept in %s)", TSConvergedReasons[reason],
-             opt_.outputDir.c_str());
+             "Time stepping failed: %s, last nonlinear solve %s (output written so far is kept in %s)",
+             TSConvergedReasons[reason], SNESConvergedReasons[snesReason], opt_.outputDir.c_str());
   return 0;
 }
 

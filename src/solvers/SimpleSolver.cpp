@@ -52,10 +52,7 @@ SimpleSolver::~SimpleSolver() {
   for (KSP &k : kspC_) KSPDestroy(&k);
 }
 
-PetscErrorCode SimpleSolver::attach(SNES snes) {
-  MPI_Comm comm = PetscObjectComm((PetscObject)snes);
-  PetscCheck(layout_.indexOf("velocity") >= 0 && layout_.indexOf("pressure") >= 0, comm, PETSC_ERR_ARG_WRONG,
-             "-holdfast_driver simple needs a velocity and a pressure field");
+PetscErrorCode SimpleSolver::readOptions(MPI_Comm comm) {
   PetscOptionsBegin(comm, NULL, "SIMPLE driver (-holdfast_driver simple)", NULL);
   PetscCall(PetscOptionsReal("-simple_relax_velocity",
                              "Implicit under-relaxation of the momentum predictor [-]", NULL, relaxU_,
@@ -78,6 +75,13 @@ PetscErrorCode SimpleSolver::attach(SNES snes) {
                "SIMPLE relaxation factors must lie in (0, 1], got %g", (double)a);
   PetscCheck(correctors_ >= 1 && maxIt_ >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-simple_correctors and -simple_max_it must be at least 1");
+  return 0;
+}
+
+PetscErrorCode SimpleSolver::attach(SNES snes) {
+  PetscCheck(layout_.indexOf("velocity") >= 0 && layout_.indexOf("pressure") >= 0,
+             PetscObjectComm((PetscObject)snes), PETSC_ERR_ARG_WRONG,
+             "-holdfast_driver simple needs a velocity and a pressure field");
   PetscCall(SNESSetType(snes, SNESSHELL));
   PetscCall(SNESShellSetContext(snes, this));
   PetscCall(SNESShellSetSolve(snes, Solve));

@@ -18,6 +18,12 @@ PetscErrorCode SetSolverDefaults(const Layout &layout) {
   PetscCall(SetDefault("-ksp_rtol", "1e-6"));
   PetscCall(SetDefault("-ksp_max_it", "300")); // a stalled linear solve fails the step fast
   PetscCall(SetDefault("-ksp_gmres_restart", "100"));
+  // BoomerAMG's default hybrid Gauss-Seidel smoother diverges on the selfp pressure operator of a
+  // free surface once the step passes ~2e-4 s (column collapse, 30x18); l1-scaled Jacobi does not.
+  // The SIMPLE driver's pressure correction is the same kind of operator.
+  const char *l1 = "l1scaled-Jacobi";
+  PetscCall(SetDefault("-fieldsplit_pressure_pc_hypre_boomeramg_relax_type_all", l1));
+  PetscCall(SetDefault("-simple_pressure_pc_hypre_boomeramg_relax_type_all", l1));
   PetscBool pcSet;
   PetscCall(PetscOptionsHasName(NULL, NULL, "-pc_type", &pcSet));
   const int ip = layout.indexOf("pressure");

@@ -37,6 +37,9 @@ bad = [
     ("negative density", ["-flow_density", "-1"], r"Densities must be positive"),
     ("water fraction out of range", ["-holdfast_physics", "free-surface", "-bc_top_water", "2"], r"must lie in \[0, 1\]"),
     ("non-positive time step", ["-holdfast_dt", "0"], r"-holdfast_dt must be positive"),
+    ("unknown driver", ["-holdfast_driver", "piso"], r"piso.*monolithic.*simple"),
+    ("SIMPLE relaxation out of range", ["-holdfast_driver", "simple", "-simple_relax_pressure", "1.5"],
+     r"relaxation factors must lie in \(0, 1\]"),
 ]
 for name, args, pattern in bad:
     out = "bad_" + re.sub(r"\W", "_", name)
@@ -47,7 +50,8 @@ for name, args, pattern in bad:
 
 code, text = run(["-help"] + cavity)
 check("-help lists holdfast options with units",
-      code == 0 and "-holdfast_time_end" in text and "[s]" in text and "-bc_top_type" in text and "[Pa s]" in text and "-vof_scheme" in text, text)
+      code == 0 and "-holdfast_time_end" in text and "[s]" in text and "-bc_top_type" in text and "[Pa s]" in text and "-vof_scheme" in text
+      and "-simple_relax_velocity" in text, text)
 
 # A drifting initial state keeps every face flux away from the upwind switch.
 code, text = run(cavity + "-ic_velocity 0.1,0.05 -holdfast_dt 0.1 -holdfast_time_end 0.3 -pc_type lu "
