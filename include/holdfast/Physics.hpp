@@ -20,6 +20,11 @@ struct Monitor {
 struct StepContext {
   double time = 0;     // [s]
   double timeStep = 1; // current step size [s]
+  // Fixed time scale for the operator (the transient Rhie-Chow coefficient) instead of the step, 0: the
+  // step. IDA's error control needs F(t, U, Udot) independent of the step; the step itself then
+  // enters only limiters and scalings (HRIC's Courant blend, the gauge row).
+  double fixedOperatorStep = 0;
+  double operatorStep() const { return fixedOperatorStep > 0 ? fixedOperatorStep : timeStep; }
 };
 
 // Signatures shared by both scalar types; see MixtureFlow for what each one means.

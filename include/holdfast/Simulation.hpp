@@ -20,6 +20,8 @@ struct RunOptions {
   double outputInterval = 0; // simulated time between snapshots [s], 0: first and last only
   std::string outputDir = "out/run";
   bool quiet = false;
+  bool ida = false;                      // SUNDIALS IDA instead of PETSc TS
+  double idaRtol = 1e-4, idaAtol = 1e-4; // atol <= 1e-5 fails the start of the column collapse
 };
 
 class Simulation {
@@ -39,7 +41,12 @@ public:
   PetscErrorCode errors(double time, std::vector<double> *err);
   // Global reductions of the physics' monitors.
   PetscErrorCode monitorValues(Vec U, std::vector<double> *values);
-  PetscErrorCode evaluateResidual(double time, double dt, Vec U, Vec Udot, Vec F);
+  // fixedOperatorStep: see StepContext.
+  PetscErrorCode evaluateResidual(double time, double dt, Vec U, Vec Udot, Vec F,
+                                  double fixedOperatorStep = 0);
+  // dF/dU + shift dF/dUdot into B (A assembled too when it is another matrix).
+  PetscErrorCode evaluateJacobian(double time, double dt, double shift, Vec U, Vec Udot, Mat A, Mat B,
+                                  double fixedOperatorStep = 0);
 
   static PetscErrorCode IFunction(TS, PetscReal, Vec, Vec, Vec, void *);
   static PetscErrorCode IJacobian(TS, PetscReal, Vec, Vec, PetscReal, Mat, Mat, void *);
@@ -47,7 +54,11 @@ public:
 private:
   PetscErrorCode setUpSection();
   PetscErrorCode setUpSolver();
+  PetscErrorCode excludeAlgebraicFromErrorTest();
   PetscErrorCode writeSnapshot(Vec U, double time);
+  PetscErrorCode record(PetscInt step, double time, double dt, PetscInt newton, PetscInt krylov,
+                        PetscInt rejected, bool stopped, Vec U);
+  PetscErrorCode runIda(); // SUNDIALS IDA instead of PETSc TS (SimulationIda.cpp)
   static PetscErrorCode Monitor(TS, PetscInt, PetscReal, Vec, void *);
   static PetscErrorCode PostStep(TS);
   static PetscErrorCode ProjectIntoBounds(SNESLineSearch, Vec, Vec, PetscBool *, void *);

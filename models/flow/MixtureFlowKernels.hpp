@@ -72,8 +72,8 @@ void MixtureFlow::interiorFluxT(const FaceGeom &f, const CellGeom &cl, const Cel
   const S cL = water(UL), cR = water(UR);
   const S rhoL = mix_.rho(cL), rhoR = mix_.rho(cR);
   // Continuity: Rhie-Chow volume flux.
-  const S DL = rhieChow_.coefficient(cl, UL, dim, rhoL, viscosityAt(cl.x, cL), ctx.timeStep);
-  const S DR = rhieChow_.coefficient(cr, UR, dim, rhoR, viscosityAt(cr.x, cR), ctx.timeStep);
+  const S DL = rhieChow_.coefficient(cl, UL, dim, rhoL, viscosityAt(cl.x, cL), ctx.operatorStep());
+  const S DR = rhieChow_.coefficient(cr, UR, dim, rhoR, viscosityAt(cr.x, cR), ctx.operatorStep());
   const S rhoF = (1.0 - lam) * rhoL + lam * rhoR;
   const S delta = UR[ip_] - UL[ip_] - rhoF * gravityDot(d);
   S un = 0.0, Bd = 0.0;
@@ -139,7 +139,7 @@ void MixtureFlow::boundaryFluxT(const FaceGeom &f, const CellGeom &c, const S *U
   if (bc.kind == BoundaryKind::Inlet) {
     for (int k = 0; k < dim; ++k) Fv += UB[k] * n[k] * f.area;
   } else if (bc.kind == BoundaryKind::Outlet) {
-    const S D = rhieChow_.coefficient(c, UP, dim, rhoP, viscosityAt(c.x, cP), ctx.timeStep);
+    const S D = rhieChow_.coefficient(c, UP, dim, rhoP, viscosityAt(c.x, cP), ctx.operatorStep());
     const S delta = UB[ip_] - UP[ip_] - rhoP * gravityDot(d);
     S un = 0.0, Bd = 0.0;
     for (int k = 0; k < dim; ++k) {

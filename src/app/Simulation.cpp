@@ -5,6 +5,7 @@
 #include "holdfast/SolverDefaults.hpp"
 #include "models/Registry.hpp"
 #include <cmath>
+#include <string>
 #include <sys/stat.h>
 
 namespace holdfast {
@@ -21,6 +22,8 @@ PetscErrorCode Simulation::setUp(MPI_Comm comm) {
   char dir[PETSC_MAX_PATH_LEN];
   std::snprintf(dir, sizeof dir, "%s", opt_.outputDir.c_str());
   PetscBool quiet = PETSC_FALSE;
+  const char *integrators[] = {"ts", "ida"};
+  PetscInt integrator = 0;
   PetscOptionsBegin(comm, NULL, "Run control", "holdfast");
   PetscCall(PetscOptionsReal("-holdfast_time_end", "End time [s]", NULL, opt_.timeEnd, &opt_.timeEnd, NULL));
   PetscCall(
@@ -37,7 +40,19 @@ PetscErrorCode Simulation::setUp(MPI_Comm comm) {
                              opt_.outputInterval, &opt_.outputInterval, NULL));
   PetscCall(PetscOptionsString("-holdfast_output", "Output directory", NULL, dir, dir, sizeof dir, NULL));
   PetscCall(PetscOptionsBool("-holdfast_quiet", "No progress line per step", NULL, quiet, &quiet, NULL));
+  PetscCall(
+      PetscOptionsEList("-holdfast_integrator",
+                        "Time integrator: PETSc TS (-ts_type beuler|bdf|cn), or SUNDIALS IDA (variable-order "
+                        "BDF with error control, -ida_rtol/-ida_atol)",
+                        NULL, integrators, 2, integrators[0], &integrator, NULL));
+  PetscCall(PetscOptionsReal("-ida_rtol", "IDA relative tolerance of the local error test [-]", NULL,
+                             opt_.idaRtol, &opt_.idaRtol, NULL));
+  PetscCall(PetscOptionsReal("-ida_atol", "IDA absolute tolerance of the local error test [state units]",
+                             NULL, opt_.idaAtol, &opt_.idaAtol, NULL));
   PetscOptionsEnd();
+  opt_.ida = integrator == 1;
+  PetscCheck(opt_.idaRtol > 0 && opt_.idaAtol > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-ida_rtol and -ida_atol must be positive");
   opt_.outputDir = dir;
   opt_.quiet = quiet;
   PetscCheck(opt_.timeEnd > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-holdfast_time_end must be positive [s]");
@@ -108,6 +123,7 @@ PetscErrorCode Simulation::setUpSolver() {
   PetscCall(TSGetAdapt(ts_, &adapt));
   PetscCall(TSAdaptSetType(adapt, TSADAPTNONE));
   PetscCall(TSSetFromOptions(ts_));
+  PetscCall(excludeAlgebraicFromErrorTest());
   const char *drivers[] = {"monolithic", "simple"};
   PetscInt driver = 0;
   PetscOptionsBegin(comm_, NULL, "Driver", "holdfast");
@@ -129,6 +145,33 @@ PetscErrorCode Simulation::setUpSolver() {
     PetscCall(SNESGetLineSearch(snes, &ls));
     PetscCall(SNESLineSearchSetPreCheck(ls, ProjectIntoBounds, this));
   }
+  return 0;
+}
+
+// With TS error control (-ts_adapt_type basic), the algebraic pressure has no local truncation error
+// of its own: its tolerances are made infinite, as IDA's error test leaves it out.
+PetscErrorCode Simulation::excludeAlgebraicFromErrorTest() {
+  const int ip = physics_->layout().indexOf("pressure");
+  if (ip < 0) return 0;
+  PetscReal atol, rtol;
+  PetscCall(TSGetTolerances(ts_, &atol, NULL, &rtol, NULL));
+  Vec va, vr;
+  PetscCall(VecDuplicate(U_, &va));
+  PetscCall(VecDuplicate(U_, &vr));
+  PetscCall(VecSet(va, atol));
+  PetscCall(VecSet(vr, rtol));
+  PetscInt n;
+  PetscScalar *a, *r;
+  PetscCall(VecGetLocalSize(va, &n));
+  PetscCall(VecGetArray(va, &a));
+  PetscCall(VecGetArray(vr, &r));
+  const int nc = physics_->layout().components;
+  for (PetscInt i = physics_->layout().fields[ip].offset; i < n; i += nc) a[i] = r[i] = PETSC_MAX_REAL;
+  PetscCall(VecRestoreArray(va, &a));
+  PetscCall(VecRestoreArray(vr, &r));
+  PetscCall(TSSetTolerances(ts_, atol, va, rtol, vr));
+  PetscCall(VecDestroy(&va));
+  PetscCall(VecDestroy(&vr));
   return 0;
 }
 
@@ -159,7 +202,8 @@ PetscErrorCode Simulation::ProjectIntoBounds(SNESLineSearch, Vec X, Vec Y, Petsc
   return 0;
 }
 
-PetscErrorCode Simulation::evaluateResidual(double time, double dt, Vec U, Vec Udot, Vec F) {
+PetscErrorCode Simulation::evaluateResidual(double time, double dt, Vec U, Vec Udot, Vec F,
+                                            double fixedOperatorStep) {
   Vec Ul;
   PetscCall(DMGetLocalVector(mesh_.dm, &Ul));
   PetscCall(DMGlobalToLocal(mesh_.dm, U, INSERT_VALUES, Ul));
@@ -168,7 +212,7 @@ PetscErrorCode Simulation::evaluateResidual(double time, double dt, Vec U, Vec U
   PetscCall(VecGetArrayRead(Ul, &u));
   PetscCall(VecGetArrayRead(Udot, &ud));
   PetscCall(VecGetArray(F, &f));
-  StepContext ctx{time, dt};
+  StepContext ctx{time, dt, fixedOperatorStep};
   PetscCall(assembler_->residual(ctx, u, ud, f));
   PetscCall(VecRestoreArray(F, &f));
   PetscCall(VecRestoreArrayRead(Udot, &ud));
@@ -187,18 +231,23 @@ PetscErrorCode Simulation::IFunction(TS ts, PetscReal t, Vec U, Vec Udot, Vec F,
 
 PetscErrorCode Simulation::IJacobian(TS ts, PetscReal t, Vec U, Vec Udot, PetscReal shift, Mat A, Mat B,
                                      void *ctx) {
-  auto *sim = static_cast<Simulation *>(ctx);
   PetscReal dt;
   PetscCall(TSGetTimeStep(ts, &dt));
-  DM dm = sim->mesh_.dm;
+  PetscCall(static_cast<Simulation *>(ctx)->evaluateJacobian(t, dt, shift, U, Udot, A, B));
+  return 0;
+}
+
+PetscErrorCode Simulation::evaluateJacobian(double t, double dt, double shift, Vec U, Vec Udot, Mat A, Mat B,
+                                            double fixedOperatorStep) {
+  DM dm = mesh_.dm;
   Vec Ul;
   PetscCall(DMGetLocalVector(dm, &Ul));
   PetscCall(DMGlobalToLocal(dm, U, INSERT_VALUES, Ul));
   const PetscScalar *u, *ud;
   PetscCall(VecGetArrayRead(Ul, &u));
   PetscCall(VecGetArrayRead(Udot, &ud));
-  StepContext sc{t, dt};
-  PetscCall(sim->assembler_->jacobian(sc, shift, u, ud, B));
+  StepContext sc{t, dt, fixedOperatorStep};
+  PetscCall(assembler_->jacobian(sc, shift, u, ud, B));
   PetscCall(VecRestoreArrayRead(Udot, &ud));
   PetscCall(VecRestoreArrayRead(Ul, &u));
   PetscCall(DMRestoreLocalVector(dm, &Ul));
@@ -287,6 +336,16 @@ PetscErrorCode Simulation::PostStep(TS ts) {
     return 0;
   }
   const double remaining = sim->opt_.timeEnd - t; // this hook runs after TSAdapt: clip here
+  TSAdapt adapt;
+  TSAdaptType adaptType;
+  PetscCall(TSGetAdapt(ts, &adapt));
+  PetscCall(TSAdaptGetType(adapt, &adaptType));
+  if (std::string(adaptType) != TSADAPTNONE) { // error control (-ts_adapt_type basic): its step, clipped
+    PetscReal next;
+    PetscCall(TSGetTimeStep(ts, &next));
+    PetscCall(TSSetTimeStep(ts, std::min(next, remaining)));
+    return 0;
+  }
   if (sim->opt_.cflMax <= 0) {
     // Fixed step: after a rejected (halved) step, grow back to the requested step by 20 % a step.
     PetscCall(TSSetTimeStep(ts, std::min(remaining, std::min(sim->opt_.timeStep, 1.2 * dt))));
@@ -313,63 +372,67 @@ PetscErrorCode Simulation::PostStep(TS ts) {
 
 PetscErrorCode Simulation::Monitor(TS ts, PetscInt step, PetscReal time, Vec U, void *ctx) {
   auto *sim = static_cast<Simulation *>(ctx);
-  SNES snes;
   PetscInt newton, krylov, rejected;
   PetscReal dt;
-  PetscCall(TSGetSNES(ts, &snes));
   PetscCall(TSGetTimeStep(ts, &dt));
   PetscCall(TSGetSNESIterations(ts, &newton));
   PetscCall(TSGetKSPIterations(ts, &krylov));
   if (sim->simple_) krylov += sim->simple_->krylovIterations();
   PetscCall(TSGetStepRejections(ts, &rejected));
+  TSConvergedReason reason;
+  PetscCall(TSGetConvergedReason(ts, &reason));
+  PetscCall(sim->record(step, time, dt, newton, krylov, rejected, reason != TS_CONVERGED_ITERATING, U));
+  return 0;
+}
+
+// One row of series.csv and one progress line per accepted step; snapshots at the output interval.
+// Iteration and rejection counts are totals since the start.
+PetscErrorCode Simulation::record(PetscInt step, double time, double dt, PetscInt newton, PetscInt krylov,
+                                  PetscInt rejected, bool stopped, Vec U) {
   std::vector<double> mon;
-  PetscCall(sim->monitorValues(U, &mon));
-  const std::vector<holdfast::Monitor> names = sim->physics_->monitors();
+  PetscCall(monitorValues(U, &mon));
+  const std::vector<holdfast::Monitor> names = physics_->monitors();
   PetscLogDouble now;
   PetscCall(PetscTime(&now));
   PetscMPIInt rank;
-  PetscCallMPI(MPI_Comm_rank(sim->comm_, &rank));
-  const PetscInt dNewton = newton - sim->lastNewton_, dKrylov = krylov - sim->lastKrylov_;
-  sim->lastNewton_ = newton;
-  sim->lastKrylov_ = krylov;
+  PetscCallMPI(MPI_Comm_rank(comm_, &rank));
+  const PetscInt dNewton = newton - lastNewton_, dKrylov = krylov - lastKrylov_;
+  lastNewton_ = newton;
+  lastKrylov_ = krylov;
   if (step == 0) {
-    sim->wallStart_ = now;
-    const std::string path = sim->opt_.outputDir + "/series.csv";
+    wallStart_ = now;
+    const std::string path = opt_.outputDir + "/series.csv";
     int opened = 1;
-    if (!rank) opened = (sim->csv_ = fopen(path.c_str(), "w")) != nullptr;
-    PetscCallMPI(MPI_Bcast(&opened, 1, MPI_INT, 0, sim->comm_));
-    PetscCheck(opened, sim->comm_, PETSC_ERR_FILE_OPEN, "Cannot write %s", path.c_str());
+    if (!rank) opened = (csv_ = fopen(path.c_str(), "w")) != nullptr;
+    PetscCallMPI(MPI_Bcast(&opened, 1, MPI_INT, 0, comm_));
+    PetscCheck(opened, comm_, PETSC_ERR_FILE_OPEN, "Cannot write %s", path.c_str());
     if (!rank) {
-      fprintf(sim->csv_, "step,time_s,dt_s,newton_its,krylov_its,rejected_steps,wall_s");
-      for (const auto &m : names) fprintf(sim->csv_, ",%s", m.name.c_str());
-      fprintf(sim->csv_, "\n");
+      fprintf(csv_, "step,time_s,dt_s,newton_its,krylov_its,rejected_steps,wall_s");
+      for (const auto &m : names) fprintf(csv_, ",%s", m.name.c_str());
+      fprintf(csv_, "\n");
     }
   }
-  if (!rank && sim->csv_) {
-    fprintf(sim->csv_, "%d,%.10g,%.6g,%d,%d,%d,%.4f", (int)step, time, dt, (int)dNewton, (int)dKrylov,
-            (int)(rejected - sim->rejected_), now - sim->wallStart_);
-    for (double v : mon) fprintf(sim->csv_, ",%.12g", v);
-    fprintf(sim->csv_, "\n");
-    fflush(sim->csv_);
+  if (!rank && csv_) {
+    fprintf(csv_, "%d,%.10g,%.6g,%d,%d,%d,%.4f", (int)step, time, dt, (int)dNewton, (int)dKrylov,
+            (int)(rejected - rejected_), now - wallStart_);
+    for (double v : mon) fprintf(csv_, ",%.12g", v);
+    fprintf(csv_, "\n");
+    fflush(csv_);
   }
-  if (!sim->opt_.quiet && step > 0) {
-    PetscCall(PetscPrintf(sim->comm_,
-                          "step %5d  t = %-10.5g s  dt = %-9.3g s  newton %2d  krylov %4d  %6.2f s",
-                          (int)step, time, dt, (int)dNewton, (int)dKrylov, now - sim->lastWall_));
+  if (!opt_.quiet && step > 0) {
+    PetscCall(PetscPrintf(comm_, "step %5d  t = %-10.5g s  dt = %-9.3g s  newton %2d  krylov %4d  %6.2f s",
+                          (int)step, time, dt, (int)dNewton, (int)dKrylov, now - lastWall_));
     for (size_t m = 0; m < mon.size() && m < 4; ++m)
-      PetscCall(PetscPrintf(sim->comm_, "  %s %.6g", names[m].name.c_str(), mon[m]));
-    PetscCall(PetscPrintf(sim->comm_, "\n"));
+      PetscCall(PetscPrintf(comm_, "  %s %.6g", names[m].name.c_str(), mon[m]));
+    PetscCall(PetscPrintf(comm_, "\n"));
   }
-  sim->rejected_ = rejected;
-  sim->lastWall_ = now;
-  TSConvergedReason reason;
-  PetscCall(TSGetConvergedReason(ts, &reason));
-  const bool last = time >= sim->opt_.timeEnd * (1 - 1e-12) || reason != TS_CONVERGED_ITERATING;
-  if (step == 0 || (sim->opt_.outputInterval > 0 && time >= sim->nextOutput_ - 1e-12 * sim->opt_.timeEnd) ||
-      last) {
-    PetscCall(sim->writeSnapshot(U, time));
-    while (sim->opt_.outputInterval > 0 && sim->nextOutput_ <= time + 1e-12 * sim->opt_.timeEnd)
-      sim->nextOutput_ += sim->opt_.outputInterval;
+  rejected_ = rejected;
+  lastWall_ = now;
+  const bool last = time >= opt_.timeEnd * (1 - 1e-12) || stopped;
+  if (step == 0 || (opt_.outputInterval > 0 && time >= nextOutput_ - 1e-12 * opt_.timeEnd) || last) {
+    PetscCall(writeSnapshot(U, time));
+    while (opt_.outputInterval > 0 && nextOutput_ <= time + 1e-12 * opt_.timeEnd)
+      nextOutput_ += opt_.outputInterval;
   }
   return 0;
 }
@@ -398,6 +461,7 @@ PetscErrorCode Simulation::run() {
     }
   }
   PetscCallMPI(MPI_Barrier(comm_));
+  if (opt_.ida) return runIda();
   PetscCall(TSSolve(ts_, U_));
   TSConvergedReason reason;
   PetscCall(TSGetConvergedReason(ts_, &reason));

@@ -1,4 +1,5 @@
 #include "holdfast/Mesh.hpp"
+#include "holdfast/MetisPartition.hpp"
 #include <algorithm>
 #include <petscsf.h>
 #include <cmath>
@@ -129,12 +130,26 @@ PetscErrorCode CreateMesh(MPI_Comm comm, Mesh *mesh) {
   PetscBool simplexSet;
   PetscCall(PetscOptionsHasName(NULL, NULL, "-dm_plex_simplex", &simplexSet));
   if (!simplexSet && !fromFile) PetscCall(PetscOptionsSetValue(NULL, "-dm_plex_simplex", "0"));
+  const char *partitioners[] = {"petsc", "metis"};
+  PetscInt partitioner = 0;
+  PetscOptionsBegin(comm, NULL, "Mesh partitioning", "holdfast");
+  PetscCall(
+      PetscOptionsEList("-holdfast_partitioner",
+                        "petsc: PETSc's -petscpartitioner_type (PTScotch by default); metis: METIS k-way on "
+                        "the cell graph",
+                        NULL, partitioners, 2, partitioners[partitioner], &partitioner, NULL));
+  PetscOptionsEnd();
+  if (partitioner == 1) PetscCall(PetscOptionsSetValue(NULL, "-dm_distribute", "0")); // distributed below
   DM dm;
   PetscCall(DMCreate(comm, &dm));
   mesh->dm = dm; // owned by the mesh from here on, so an error below leaks nothing
   PetscCall(DMSetType(dm, DMPLEX));
   PetscCall(DMSetBasicAdjacency(dm, PETSC_TRUE, PETSC_FALSE)); // finite-volume (face) adjacency
   PetscCall(DMSetFromOptions(dm));
+  if (partitioner == 1) {
+    PetscCall(DistributeWithMetis(&dm));
+    mesh->dm = dm;
+  }
   PetscCall(DMSetBasicAdjacency(dm, PETSC_TRUE, PETSC_FALSE));
   PetscMPIInt size;
   PetscCallMPI(MPI_Comm_size(comm, &size));

@@ -1,0 +1,156 @@
+// SUNDIALS IDA (variable-order, variable-step BDF with local error control) as the time integrator
+// of the same residual F(t, U, Udot) = 0. The nonlinear solve of each step is still PETSc SNES with
+// the scene's fieldsplit preconditioner (SUNNonlinSol_PetscSNES); the Jacobian dF/dU + cj dF/dUdot is
+// the AD Jacobian. Pressure is algebraic and excluded from the error test.
+#include "holdfast/Simulation.hpp"
+#include <cmath>
+#include <ida/ida.h>
+#include <nvector/nvector_petsc.h>
+#include <sunnonlinsol/sunnonlinsol_petscsnes.h>
+
+namespace holdfast {
+
+namespace {
+
+struct IdaContext {
+  Simulation *sim;
+  void *mem = nullptr;
+  Vec y = nullptr, yp = nullptr; // work: the current iterate and its derivative
+};
+
+// The step IDA is attempting (its first call precedes any step).
+double CurrentStep(void *mem, double fallback) {
+  realtype h = 0;
+  IDAGetCurrentStep(mem, &h);
+  return h > 0 ? h : fallback;
+}
+
+int Residual(realtype t, N_Vector y, N_Vector yp, N_Vector F, void *user) {
+  auto *c = static_cast<IdaContext *>(user);
+  if (c->sim->evaluateResidual(t, CurrentStep(c->mem, c->sim->options().timeStep), N_VGetVector_Petsc(y),
+                               N_VGetVector_Petsc(yp), N_VGetVector_Petsc(F), c->sim->options().timeStep))
+    return -1;
+  PetscReal norm;
+  VecNorm(N_VGetVector_Petsc(F), NORM_INFINITY, &norm);
+  if (PetscIsInfOrNanReal(norm)) PetscPrintf(PETSC_COMM_WORLD, "NaN residual\n");
+  return PetscIsInfOrNanReal(norm) ? 1 : 0; // recoverable: IDA retries with a smaller step
+}
+
+// SNES solves for the correction ycor: y = ypred + ycor, y' = yppred + cj ycor.
+PetscErrorCode Jacobian(SNES, Vec ycor, Mat A, Mat B, void *user) {
+  auto *c = static_cast<IdaContext *>(user);
+  realtype t, cj;
+  N_Vector ypred, yppred, yn, ypn, res;
+  void *data;
+  PetscCheck(IDAGetNonlinearSystemData(c->mem, &t, &ypred, &yppred, &yn, &ypn, &res, &cj, &data) ==
+                 IDA_SUCCESS,
+             PETSC_COMM_SELF, PETSC_ERR_LIB, "IDAGetNonlinearSystemData failed");
+  PetscCall(VecWAXPY(c->y, 1.0, ycor, N_VGetVector_Petsc(ypred)));
+  PetscCall(VecWAXPY(c->yp, cj, ycor, N_VGetVector_Petsc(yppred)));
+  PetscCall(c->sim->evaluateJacobian(t, CurrentStep(c->mem, 1.0 / cj), cj, c->y, c->yp, A, B,
+                                     c->sim->options().timeStep));
+  return 0;
+}
+
+} // namespace
+
+PetscErrorCode Simulation::runIda() {
+  PetscCheck(!simple_, comm_, PETSC_ERR_SUP, "-holdfast_integrator ida runs the monolithic driver only");
+  SUNContext sun;
+  MPI_Comm comm = comm_;
+  PetscCheck(SUNContext_Create(&comm, &sun) == 0, comm_, PETSC_ERR_LIB, "SUNContext_Create failed");
+  IdaContext c{this};
+  Vec Udot, id;
+  PetscCall(VecDuplicate(U_, &Udot));
+  PetscCall(VecDuplicate(U_, &id));
+  PetscCall(VecDuplicate(U_, &c.y));
+  PetscCall(VecDuplicate(U_, &c.yp));
+  // IDA's error test needs a consistent Udot(0) (a column at rest accelerates at once); take it, and
+  // the algebraic pressure, from one implicit Euler step of 1e-3 -holdfast_dt.
+  const double t0 = 1e-3 * opt_.timeStep;
+  PetscCall(VecCopy(U_, Udot));
+  PetscCall(TSMonitorCancel(ts_));
+  PetscCall(TSSetType(ts_, TSBEULER));
+  PetscCall(TSSetTimeStep(ts_, t0));
+  PetscCall(TSSetMaxTime(ts_, t0));
+  PetscCall(TSSolve(ts_, U_));
+  TSConvergedReason reason;
+  PetscCall(TSGetConvergedReason(ts_, &reason));
+  PetscCheck(reason > 0, comm_, PETSC_ERR_NOT_CONVERGED, "The implicit Euler start step of IDA failed");
+  PetscCall(VecAYPX(Udot, -1.0, U_)); // U(t0) - U(0)
+  PetscCall(VecScale(Udot, 1.0 / t0));
+  // Differential (1) and algebraic (0) components: pressure has no time derivative.
+  const int ip = physics_->layout().indexOf("pressure");
+  const int nc = physics_->layout().components;
+  PetscCall(VecSet(id, 1.0));
+  if (ip >= 0) {
+    PetscScalar *v;
+    PetscInt n;
+    PetscCall(VecGetLocalSize(id, &n));
+    PetscCall(VecGetArray(id, &v));
+    for (PetscInt i = physics_->layout().fields[ip].offset; i < n; i += nc) v[i] = 0.0;
+    PetscCall(VecRestoreArray(id, &v));
+  }
+  N_Vector y = N_VMake_Petsc(U_, sun), yp = N_VMake_Petsc(Udot, sun), nid = N_VMake_Petsc(id, sun);
+  c.mem = IDACreate(sun);
+  PetscCheck(c.mem && IDAInit(c.mem, Residual, t0, y, yp) == IDA_SUCCESS, comm_, PETSC_ERR_LIB,
+             "IDAInit failed");
+  IDASetUserData(c.mem, &c);
+  IDASStolerances(c.mem, opt_.idaRtol, opt_.idaAtol);
+  IDASetId(c.mem, nid);
+  IDASetSuppressAlg(c.mem, SUNTRUE);
+  IDASetStopTime(c.mem, opt_.timeEnd);
+  IDASetInitStep(c.mem, opt_.timeStep);
+  if (opt_.timeStepMax > 0) IDASetMaxStep(c.mem, opt_.timeStepMax);
+  IDASetMaxNumSteps(c.mem, -1);
+  SNES snes;
+  PetscCall(SNESCreate(comm_, &snes));
+  PetscCall(SNESSetDM(snes, mesh_.dm)); // the named fields for PCFIELDSPLIT
+  PetscCall(SNESSetJacobian(snes, J_, J_, Jacobian, &c));
+  PetscCall(SNESSetFromOptions(snes));
+  SUNNonlinearSolver nls = SUNNonlinSol_PetscSNES(y, snes, sun);
+  PetscCheck(nls && IDASetNonlinearSolver(c.mem, nls) == IDA_SUCCESS, comm_, PETSC_ERR_LIB,
+             "IDASetNonlinearSolver failed");
+  KSP ksp;
+  PetscCall(SNESGetKSP(snes, &ksp));
+
+  PetscCall(record(0, t0, t0, 0, 0, 0, false, U_));
+  realtype t = t0;
+  int flag = IDA_SUCCESS;
+  for (PetscInt step = 1; t < opt_.timeEnd * (1 - 1e-12) && step <= opt_.maxSteps; ++step) {
+    flag = IDASolve(c.mem, opt_.timeEnd, &t, y, yp, IDA_ONE_STEP);
+    if (flag < 0) break;
+    long nni, etf, ncf;
+    realtype h;
+    PetscInt krylov;
+    IDAGetNumNonlinSolvIters(c.mem, &nni);
+    IDAGetNumErrTestFails(c.mem, &etf);
+    IDAGetNumNonlinSolvConvFails(c.mem, &ncf);
+    IDAGetLastStep(c.mem, &h);
+    PetscCall(KSPGetTotalIterations(ksp, &krylov));
+    PetscCall(record(step, t, h, (PetscInt)nni, krylov, (PetscInt)(etf + ncf), flag == IDA_TSTOP_RETURN, U_));
+  }
+  if (flag < 0) {
+    long etf = 0, ncf = 0, nre = 0;
+    IDAGetNumErrTestFails(c.mem, &etf);
+    IDAGetNumNonlinSolvConvFails(c.mem, &ncf);
+    IDAGetNumResEvals(c.mem, &nre);
+    PetscCall(PetscPrintf(comm_, "IDA: %ld error-test failures, %ld nonlinear failures, %ld residuals\n", etf,
+                          ncf, nre));
+    PetscCall(writeSnapshot(U_, t)); // the last step IDA accepted
+  }
+  IDAFree(&c.mem);
+  SUNNonlinSolFree(nls);
+  N_VDestroy(y);
+  N_VDestroy(yp);
+  N_VDestroy(nid);
+  SUNContext_Free(&sun);
+  PetscCall(SNESDestroy(&snes));
+  for (Vec *v : {&Udot, &id, &c.y, &c.yp}) PetscCall(VecDestroy(v));
+  PetscCheck(flag >= 0, comm_, PETSC_ERR_NOT_CONVERGED,
+             "IDA failed at t = %g s: %s (output written so far is kept in %s)", (double)t,
+             IDAGetReturnFlagName(flag), opt_.outputDir.c_str());
+  return 0;
+}
+
+} // namespace holdfast
