@@ -43,3 +43,8 @@ holdfast_test(verify_simple verification/test_simple.cpp)
 holdfast_mpi_test(simple_vs_newton verify_simple)
 add_test(NAME partitioners_2ranks COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_partitioners.py
          $<TARGET_FILE:holdfast> ${CMAKE_SOURCE_DIR} ${MPIEXEC_EXECUTABLE} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+
+holdfast_test(verify_integrators verification/test_integrators.cpp)
+add_test(NAME integrators COMMAND verify_integrators WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+add_test(NAME integrators_2ranks COMMAND ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe $<TARGET_FILE:verify_integrators>
+         --gtest_filter=*Ida* WORKING_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -8,7 +8,8 @@
 //   pressure correction (C - B D^-1 B^T) dp = -(F_p + B du*)         D = diag of the relaxed A
 //   velocity correction du = du* - D^-1 B^T dp;  u += du;  p += a_p dp
 //   [PISO: further correctors with du* = -D^-1 F_u at the corrected state]
-//   each transported field f: J_ff dc = -F_f(U) at the new velocity and fluxes; c += a_c dc, clipped
+//   each transported field f: (J_ff + (1/a_c - 1) diag J_ff) dc = -F_f(U), the residual at the new
+//   velocity and fluxes, J_ff from the start of the outer iteration; c += dc, clipped to [0, 1]
 // until |F(U)| meets the SNES tolerances. The face fluxes are always the Rhie-Chow fluxes of the
 // current (u, p), so the corrected fluxes are the consistent ones. A, B, B^T, C and J_ff are the
 // AD derivatives of the same term code the Newton solver uses: no kernel exists twice.

@@ -225,7 +225,7 @@ PetscErrorCode Simulation::IFunction(TS ts, PetscReal t, Vec U, Vec Udot, Vec F,
   auto *sim = static_cast<Simulation *>(ctx);
   PetscReal dt;
   PetscCall(TSGetTimeStep(ts, &dt));
-  PetscCall(sim->evaluateResidual(t, dt, U, Udot, F));
+  PetscCall(sim->evaluateResidual(t, dt, U, Udot, F, sim->operatorStep_));
   return 0;
 }
 
@@ -233,7 +233,8 @@ PetscErrorCode Simulation::IJacobian(TS ts, PetscReal t, Vec U, Vec Udot, PetscR
                                      void *ctx) {
   PetscReal dt;
   PetscCall(TSGetTimeStep(ts, &dt));
-  PetscCall(static_cast<Simulation *>(ctx)->evaluateJacobian(t, dt, shift, U, Udot, A, B));
+  auto *sim = static_cast<Simulation *>(ctx);
+  PetscCall(sim->evaluateJacobian(t, dt, shift, U, Udot, A, B, sim->operatorStep_));
   return 0;
 }
 

@@ -4,6 +4,8 @@
 // the AD Jacobian. Pressure is algebraic and excluded from the error test.
 #include "holdfast/Simulation.hpp"
 #include <cmath>
+#include <cstdlib>
+#include <string>
 #include <ida/ida.h>
 #include <nvector/nvector_petsc.h>
 #include <sunnonlinsol/sunnonlinsol_petscsnes.h>
@@ -14,6 +16,7 @@ namespace {
 
 struct IdaContext {
   Simulation *sim;
+  PetscErrorCode (*projector)(SNESLineSearch, Vec, Vec, PetscBool *, void *);
   void *mem = nullptr;
   Vec y = nullptr, yp = nullptr; // work: the current iterate and its derivative
 };
@@ -30,23 +33,34 @@ int Residual(realtype t, N_Vector y, N_Vector yp, N_Vector F, void *user) {
   if (c->sim->evaluateResidual(t, CurrentStep(c->mem, c->sim->options().timeStep), N_VGetVector_Petsc(y),
                                N_VGetVector_Petsc(yp), N_VGetVector_Petsc(F), c->sim->options().timeStep))
     return -1;
-  PetscReal norm;
-  VecNorm(N_VGetVector_Petsc(F), NORM_INFINITY, &norm);
-  if (PetscIsInfOrNanReal(norm)) PetscPrintf(PETSC_COMM_WORLD, "NaN residual\n");
-  return PetscIsInfOrNanReal(norm) ? 1 : 0; // recoverable: IDA retries with a smaller step
+  return 0; // a NaN stays in F: SNES stops with DIVERGED_FNORM_NAN and IDA retries a smaller step
 }
 
-// SNES solves for the correction ycor: y = ypred + ycor, y' = yppred + cj ycor.
+// SNES solves for the correction ycor: the iterate is y = ypred + ycor, y' = yppred + cj ycor (into
+// c->y and c->yp).
+PetscErrorCode Iterate(IdaContext *c, Vec ycor, realtype *t, realtype *cj) {
+  N_Vector ypred, yppred, yn, ypn, res;
+  void *data;
+  PetscCheck(IDAGetNonlinearSystemData(c->mem, t, &ypred, &yppred, &yn, &ypn, &res, cj, &data) == IDA_SUCCESS,
+             PETSC_COMM_SELF, PETSC_ERR_LIB, "IDAGetNonlinearSystemData failed");
+  PetscCall(VecWAXPY(c->y, 1.0, ycor, N_VGetVector_Petsc(ypred)));
+  PetscCall(VecWAXPY(c->yp, *cj, ycor, N_VGetVector_Petsc(yppred)));
+  return 0;
+}
+
+// The line-search pre-check of the TS path, on the iterate rather than the correction.
+PetscErrorCode ProjectStateIntoBounds(SNESLineSearch ls, Vec ycor, Vec Y, PetscBool *changed, void *user) {
+  auto *c = static_cast<IdaContext *>(user);
+  realtype t, cj;
+  PetscCall(Iterate(c, ycor, &t, &cj));
+  PetscCall(c->projector(ls, c->y, Y, changed, c->sim));
+  return 0;
+}
+
 PetscErrorCode Jacobian(SNES, Vec ycor, Mat A, Mat B, void *user) {
   auto *c = static_cast<IdaContext *>(user);
   realtype t, cj;
-  N_Vector ypred, yppred, yn, ypn, res;
-  void *data;
-  PetscCheck(IDAGetNonlinearSystemData(c->mem, &t, &ypred, &yppred, &yn, &ypn, &res, &cj, &data) ==
-                 IDA_SUCCESS,
-             PETSC_COMM_SELF, PETSC_ERR_LIB, "IDAGetNonlinearSystemData failed");
-  PetscCall(VecWAXPY(c->y, 1.0, ycor, N_VGetVector_Petsc(ypred)));
-  PetscCall(VecWAXPY(c->yp, cj, ycor, N_VGetVector_Petsc(yppred)));
+  PetscCall(Iterate(c, ycor, &t, &cj));
   PetscCall(c->sim->evaluateJacobian(t, CurrentStep(c->mem, 1.0 / cj), cj, c->y, c->yp, A, B,
                                      c->sim->options().timeStep));
   return 0;
@@ -59,7 +73,7 @@ PetscErrorCode Simulation::runIda() {
   SUNContext sun;
   MPI_Comm comm = comm_;
   PetscCheck(SUNContext_Create(&comm, &sun) == 0, comm_, PETSC_ERR_LIB, "SUNContext_Create failed");
-  IdaContext c{this};
+  IdaContext c{this, ProjectIntoBounds};
   Vec Udot, id;
   PetscCall(VecDuplicate(U_, &Udot));
   PetscCall(VecDuplicate(U_, &id));
@@ -73,6 +87,7 @@ PetscErrorCode Simulation::runIda() {
   PetscCall(TSSetType(ts_, TSBEULER));
   PetscCall(TSSetTimeStep(ts_, t0));
   PetscCall(TSSetMaxTime(ts_, t0));
+  operatorStep_ = opt_.timeStep; // the operator IDA integrates
   PetscCall(TSSolve(ts_, U_));
   TSConvergedReason reason;
   PetscCall(TSGetConvergedReason(ts_, &reason));
@@ -91,6 +106,7 @@ PetscErrorCode Simulation::runIda() {
     for (PetscInt i = physics_->layout().fields[ip].offset; i < n; i += nc) v[i] = 0.0;
     PetscCall(VecRestoreArray(id, &v));
   }
+  PetscCall(VecPointwiseMult(Udot, Udot, id)); // algebraic components have no derivative
   N_Vector y = N_VMake_Petsc(U_, sun), yp = N_VMake_Petsc(Udot, sun), nid = N_VMake_Petsc(id, sun);
   c.mem = IDACreate(sun);
   PetscCheck(c.mem && IDAInit(c.mem, Residual, t0, y, yp) == IDA_SUCCESS, comm_, PETSC_ERR_LIB,
@@ -105,9 +121,15 @@ PetscErrorCode Simulation::runIda() {
   IDASetMaxNumSteps(c.mem, -1);
   SNES snes;
   PetscCall(SNESCreate(comm_, &snes));
-  PetscCall(SNESSetDM(snes, mesh_.dm)); // the named fields for PCFIELDSPLIT
+  // The named fields for PCFIELDSPLIT. The DM's SNES callbacks are now IDA's: the TS is not used again.
+  PetscCall(SNESSetDM(snes, mesh_.dm));
   PetscCall(SNESSetJacobian(snes, J_, J_, Jacobian, &c));
   PetscCall(SNESSetFromOptions(snes));
+  if (!physics_->bounds().empty()) {
+    SNESLineSearch ls;
+    PetscCall(SNESGetLineSearch(snes, &ls));
+    PetscCall(SNESLineSearchSetPreCheck(ls, ProjectStateIntoBounds, &c));
+  }
   SUNNonlinearSolver nls = SUNNonlinSol_PetscSNES(y, snes, sun);
   PetscCheck(nls && IDASetNonlinearSolver(c.mem, nls) == IDA_SUCCESS, comm_, PETSC_ERR_LIB,
              "IDASetNonlinearSolver failed");
@@ -128,7 +150,8 @@ PetscErrorCode Simulation::runIda() {
     IDAGetNumNonlinSolvConvFails(c.mem, &ncf);
     IDAGetLastStep(c.mem, &h);
     PetscCall(KSPGetTotalIterations(ksp, &krylov));
-    PetscCall(record(step, t, h, (PetscInt)nni, krylov, (PetscInt)(etf + ncf), flag == IDA_TSTOP_RETURN, U_));
+    PetscCall(record(step, t, h, (PetscInt)nni, krylov, (PetscInt)(etf + ncf),
+                     flag == IDA_TSTOP_RETURN || step == opt_.maxSteps, U_));
   }
   if (flag < 0) {
     long etf = 0, ncf = 0, nre = 0;

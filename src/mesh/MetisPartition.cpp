@@ -16,9 +16,10 @@ PetscErrorCode DistributeWithMetis(DM *dm) {
   PetscInt nv, *offsets, *adjacency;
   IS numbering;
   PetscCall(DMPlexCreatePartitionerGraph(*dm, 0, &nv, &offsets, &adjacency, &numbering));
-  PetscInt nglobal;
-  PetscCallMPI(MPI_Allreduce(&nv, &nglobal, 1, MPIU_INT, MPI_SUM, comm));
-  PetscCheck(nv == 0 || nv == nglobal, comm, PETSC_ERR_SUP,
+  PetscInt counts[2] = {nv, nv}, sums[2];
+  PetscCallMPI(MPI_Allreduce(&counts[0], &sums[0], 1, MPIU_INT, MPI_SUM, comm));
+  PetscCallMPI(MPI_Allreduce(&counts[1], &sums[1], 1, MPIU_INT, MPI_MAX, comm));
+  PetscCheck(sums[0] == sums[1], comm, PETSC_ERR_SUP,
              "-holdfast_partitioner metis partitions a serial mesh; this one is already distributed");
   std::vector<PetscInt> sizes(size, 0), points;
   int status = METIS_OK;
@@ -34,9 +35,10 @@ PetscErrorCode DistributeWithMetis(DM *dm) {
     PetscInt cStart;
     PetscCall(DMPlexGetHeightStratum(*dm, 0, &cStart, NULL));
     for (idx_t c = 0; c < nvtxs; ++c) ++sizes[part[c]];
-    for (PetscMPIInt p = 0; p < size; ++p)
-      for (idx_t c = 0; c < nvtxs; ++c)
-        if (part[c] == p) points.push_back(cStart + c);
+    std::vector<PetscInt> next(size, 0); // counting sort of the cells by partition
+    for (PetscMPIInt p = 1; p < size; ++p) next[p] = next[p - 1] + sizes[p - 1];
+    points.resize(nvtxs);
+    for (idx_t c = 0; c < nvtxs; ++c) points[next[part[c]]++] = cStart + c;
   }
   PetscCall(PetscFree(offsets));
   PetscCall(PetscFree(adjacency));

@@ -169,7 +169,8 @@ PetscErrorCode SimpleSolver::subSolve(KSP ksp, Mat A, Vec b, Vec x, PetscBool *o
   PetscCall(KSPGetIterationNumber(ksp, &its));
   PetscCall(KSPGetConvergedReason(ksp, &reason));
   krylov_ += its;
-  *ok = reason >= 0 ? PETSC_TRUE : PETSC_FALSE;
+  // Inner solves are inexact by design: running out of iterations is no failure, a breakdown is.
+  *ok = reason >= 0 || reason == KSP_DIVERGED_ITS ? PETSC_TRUE : PETSC_FALSE;
   return 0;
 }
 

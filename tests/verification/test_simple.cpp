@@ -60,6 +60,13 @@ void ExpectSameSolution(const std::string &scene, const std::string &out) {
   auto newton = test::Scene(scene + tight + "-holdfast_output " + out + "_newton");
   auto simple = test::Scene(scene + tight + "-holdfast_driver simple -holdfast_output " + out + "_simple");
   EXPECT_EQ(test::SeriesValue(out + "_newton", "time_s"), test::SeriesValue(out + "_simple", "time_s"));
+  // No step rejected: both took exactly the same steps.
+  for (const std::string &run : {out + "_newton", out + "_simple"}) {
+    double rejected = 0;
+    for (int row = 1; row <= (int)test::SeriesValue(run, "step"); ++row)
+      rejected += test::SeriesValue(run, "rejected_steps", row);
+    EXPECT_EQ(rejected, 0) << run;
+  }
   for (double r : FieldDifference(out + "_simple/cells.0001.csv", out + "_newton/cells.0001.csv"))
     EXPECT_LT(r, 1e-6);
 }
@@ -77,6 +84,6 @@ TEST(Simple, AgreesWithNewtonOnTheSteadyCavity) {
 TEST(Simple, AgreesWithNewtonOnTheColumnCollapse) {
   // Fixed steps small enough for SIMPLE (see scripts/sweep for its stability limit).
   ExpectSameSolution("-holdfast_physics free-surface -dm_plex_box_faces 30,18 -dm_plex_box_upper 0.285,0.171 "
-                     "-ic_water_box 0,0.057,0,0.114 -holdfast_dt 5e-5 -holdfast_time_end 1e-3 ",
+                     "-ic_water_box 0,0.057,0,0.114 -holdfast_dt 2.5e-5 -holdfast_time_end 1e-3 ",
                      "out/test_simple_collapse");
 }
