@@ -170,9 +170,12 @@ PetscErrorCode Simulation::runIda() {
   SUNContext_Free(&sun);
   PetscCall(SNESDestroy(&snes));
   for (Vec *v : {&Udot, &id, &c.y, &c.yp}) PetscCall(VecDestroy(v));
+  char *name = IDAGetReturnFlagName(flag); // allocated by SUNDIALS
+  const std::string why = name;
+  free(name);
   PetscCheck(flag >= 0, comm_, PETSC_ERR_NOT_CONVERGED,
-             "IDA failed at t = %g s: %s (output written so far is kept in %s)", (double)t,
-             IDAGetReturnFlagName(flag), opt_.outputDir.c_str());
+             "IDA failed at t = %g s: %s (output written so far is kept in %s)", (double)t, why.c_str(),
+             opt_.outputDir.c_str());
   return 0;
 }
 
