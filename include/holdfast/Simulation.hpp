@@ -55,6 +55,7 @@ private:
   PetscErrorCode setUpSection();
   PetscErrorCode setUpSolver();
   PetscErrorCode excludeAlgebraicFromErrorTest();
+  PetscErrorCode setFieldValues(Vec v, int field, PetscScalar value) const; // every cell's components
   PetscErrorCode writeSnapshot(Vec U, double time);
   PetscErrorCode record(PetscInt step, double time, double dt, PetscInt newton, PetscInt krylov,
                         PetscInt rejected, bool stopped, Vec U);

@@ -160,18 +160,23 @@ PetscErrorCode Simulation::excludeAlgebraicFromErrorTest() {
   PetscCall(VecDuplicate(U_, &vr));
   PetscCall(VecSet(va, atol));
   PetscCall(VecSet(vr, rtol));
-  PetscInt n;
-  PetscScalar *a, *r;
-  PetscCall(VecGetLocalSize(va, &n));
-  PetscCall(VecGetArray(va, &a));
-  PetscCall(VecGetArray(vr, &r));
-  const int nc = physics_->layout().components;
-  for (PetscInt i = physics_->layout().fields[ip].offset; i < n; i += nc) a[i] = r[i] = PETSC_MAX_REAL;
-  PetscCall(VecRestoreArray(va, &a));
-  PetscCall(VecRestoreArray(vr, &r));
+  PetscCall(setFieldValues(va, ip, PETSC_MAX_REAL));
+  PetscCall(setFieldValues(vr, ip, PETSC_MAX_REAL));
   PetscCall(TSSetTolerances(ts_, atol, va, rtol, vr));
   PetscCall(VecDestroy(&va));
   PetscCall(VecDestroy(&vr));
+  return 0;
+}
+
+PetscErrorCode Simulation::setFieldValues(Vec v, int field, PetscScalar value) const {
+  const FieldInfo &f = physics_->layout().fields[field];
+  PetscInt n;
+  PetscScalar *a;
+  PetscCall(VecGetLocalSize(v, &n));
+  PetscCall(VecGetArray(v, &a));
+  for (PetscInt i = 0; i < n; i += physics_->layout().components)
+    for (int k = 0; k < f.components; ++k) a[i + f.offset + k] = value;
+  PetscCall(VecRestoreArray(v, &a));
   return 0;
 }
 

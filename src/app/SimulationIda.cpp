@@ -96,16 +96,8 @@ PetscErrorCode Simulation::runIda() {
   PetscCall(VecScale(Udot, 1.0 / t0));
   // Differential (1) and algebraic (0) components: pressure has no time derivative.
   const int ip = physics_->layout().indexOf("pressure");
-  const int nc = physics_->layout().components;
   PetscCall(VecSet(id, 1.0));
-  if (ip >= 0) {
-    PetscScalar *v;
-    PetscInt n;
-    PetscCall(VecGetLocalSize(id, &n));
-    PetscCall(VecGetArray(id, &v));
-    for (PetscInt i = physics_->layout().fields[ip].offset; i < n; i += nc) v[i] = 0.0;
-    PetscCall(VecRestoreArray(id, &v));
-  }
+  if (ip >= 0) PetscCall(setFieldValues(id, ip, 0.0));
   PetscCall(VecPointwiseMult(Udot, Udot, id)); // algebraic components have no derivative
   N_Vector y = N_VMake_Petsc(U_, sun), yp = N_VMake_Petsc(Udot, sun), nid = N_VMake_Petsc(id, sun);
   c.mem = IDACreate(sun);

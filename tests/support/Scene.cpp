@@ -1,4 +1,5 @@
 #include "Scene.hpp"
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -21,26 +22,31 @@ double Order(double coarse, double fine, double ratio) {
   return std::log(coarse / fine) / std::log(ratio);
 }
 
-double SeriesValue(const std::string &dir, const std::string &column, int row) {
-  std::ifstream in(dir + "/series.csv");
-  if (!in) throw std::runtime_error("no series.csv in " + dir);
+std::vector<std::vector<double>> ReadTable(const std::string &path, std::vector<std::string> *names,
+                                           int skip) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
   std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
+  for (int i = 0; i <= skip; ++i) std::getline(in, line);
   std::stringstream hs(line);
-  for (std::string s; std::getline(hs, s, ',');) names.push_back(s);
-  int col = -1;
-  for (size_t i = 0; i < names.size(); ++i)
-    if (names[i] == column) col = (int)i;
-  if (col < 0) throw std::runtime_error("no column " + column);
-  std::vector<double> values;
+  names->clear();
+  for (std::string s; std::getline(hs, s, ',');) names->push_back(s);
+  std::vector<std::vector<double>> rows;
   while (std::getline(in, line)) {
+    std::vector<double> r;
     std::stringstream ls(line);
-    std::string s;
-    for (int i = 0; i <= col; ++i) std::getline(ls, s, ',');
-    values.push_back(std::stod(s));
+    for (std::string s; std::getline(ls, s, ',');) r.push_back(std::stod(s));
+    rows.push_back(r);
   }
-  return row < 0 ? values.at(values.size() + row) : values.at(row);
+  return rows;
+}
+
+double SeriesValue(const std::string &dir, const std::string &column, int row) {
+  std::vector<std::string> names;
+  const auto rows = ReadTable(dir + "/series.csv", &names);
+  const size_t col = std::find(names.begin(), names.end(), column) - names.begin();
+  if (col == names.size()) throw std::runtime_error("no column " + column);
+  return rows.at(row < 0 ? rows.size() + row : row).at(col);
 }
 
 } // namespace holdfast::test

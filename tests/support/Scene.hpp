@@ -3,6 +3,7 @@
 #include "holdfast/Simulation.hpp"
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace holdfast::test {
 
@@ -12,6 +13,10 @@ std::unique_ptr<Simulation> Scene(const std::string &options, bool run = true,
 
 // Observed order of convergence from errors on meshes refined by `ratio`.
 double Order(double coarse, double fine, double ratio = 2.0);
+
+// A numeric CSV file: its header names and rows, after `skip` leading lines (a comment line).
+std::vector<std::vector<double>> ReadTable(const std::string &path, std::vector<std::string> *names,
+                                           int skip = 0);
 
 // Last row of a series.csv column, read on every rank.
 double SeriesValue(const std::string &dir, const std::string &column, int row = -1);

@@ -1,9 +1,7 @@
 // Collapse of a water column (a = 0.057 m): water volume conserved to 1e-10 relative per step, the
 // fraction within [0, 1], the surge front advancing; and on 2 ranks the same run as on 1 rank.
 #include "../support/Scene.hpp"
-#include <fstream>
 #include <gtest/gtest.h>
-#include <sstream>
 
 using namespace holdfast;
 
@@ -14,17 +12,8 @@ const std::string kColumn =
     "-ic_water_box 0,0.057,0,0.114 -snes_rtol 1e-10 -snes_atol 1e-10 ";
 
 std::vector<std::vector<double>> Series(const std::string &dir) {
-  std::ifstream in(dir + "/series.csv");
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::vector<double>> rows;
-  while (std::getline(in, line)) {
-    std::vector<double> r;
-    std::stringstream ls(line);
-    for (std::string s; std::getline(ls, s, ',');) r.push_back(std::stod(s));
-    rows.push_back(r);
-  }
-  return rows;
+  std::vector<std::string> names;
+  return test::ReadTable(dir + "/series.csv", &names);
 }
 
 } // namespace

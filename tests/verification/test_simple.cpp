@@ -4,9 +4,7 @@
 #include "../support/Scene.hpp"
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <gtest/gtest.h>
 
 using namespace holdfast;
@@ -17,21 +15,8 @@ namespace {
 // cell-centre order, so the comparison does not depend on how each run was partitioned.
 std::vector<double> FieldDifference(const std::string &a, const std::string &b) {
   auto read = [](const std::string &path, std::vector<std::string> *names) {
-    std::ifstream in(path);
-    std::string line;
-    std::getline(in, line); // # time
-    std::getline(in, line);
-    std::stringstream hs(line);
-    names->clear();
-    for (std::string s; std::getline(hs, s, ',');) names->push_back(s);
-    std::vector<std::vector<double>> rows;
-    while (std::getline(in, line)) {
-      std::vector<double> r;
-      std::stringstream ls(line);
-      for (std::string s; std::getline(ls, s, ',');) r.push_back(std::stod(s));
-      rows.push_back(r);
-    }
-    std::sort(rows.begin(), rows.end()); // by the cell centre
+    auto rows = test::ReadTable(path, names, 1); // after the "# time" line
+    std::sort(rows.begin(), rows.end());         // by the cell centre
     return rows;
   };
   std::vector<std::string> names, namesB;
