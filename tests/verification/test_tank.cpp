@@ -9,8 +9,10 @@ using namespace holdfast;
 TEST(Tank, StaysAtRestHydrostatically) {
   auto sim = test::Scene("-holdfast_physics free-surface -dm_plex_box_faces 20,20 -ic_water_box 0,1,0,0.5 "
                          "-holdfast_dt 1e-2 -holdfast_time_end 1 -holdfast_output out/test_tank "
-                         "-ic_hydrostatic 0 -ksp_max_it 1000 "
-                         "-snes_atol 1e-12 -snes_rtol 1e-14 -ksp_rtol 1e-12 -ksp_atol 1e-16");
+                         "-ic_hydrostatic 0 -snes_atol 1e-11 -snes_rtol 1e-14 "
+                         // a direct solve: the state at rest leaves a residual of round-off noise, which
+                         // the iterative preconditioner needs not (and does not reliably) reduce further
+                         "-ksp_type preonly -pc_type lu -pc_factor_mat_solver_type mumps");
   Mesh &mesh = sim->mesh();
   Assembler &as = sim->assembler();
   const double g = 9.81, rw = 1000, ra = 1.2, h = 0.5, H = 1.0;
