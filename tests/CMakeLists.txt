@@ -48,3 +48,8 @@ holdfast_test(verify_integrators verification/test_integrators.cpp)
 add_test(NAME integrators COMMAND verify_integrators WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 add_test(NAME integrators_2ranks COMMAND ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe $<TARGET_FILE:verify_integrators>
          --gtest_filter=*Ida* WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+
+holdfast_test(verify_porous verification/test_porous.cpp)
+add_test(NAME porous COMMAND verify_porous WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+add_test(NAME porous_2ranks COMMAND ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe $<TARGET_FILE:verify_porous>
+         --gtest_filter=*Channel*:*Tank* WORKING_DIRECTORY ${CMAKE_BINARY_DIR})

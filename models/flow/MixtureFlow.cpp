@@ -1,4 +1,5 @@
 #include "models/flow/MixtureFlow.hpp"
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <petscsys.h>
@@ -24,9 +25,12 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, bool freeSur
 
   PetscInt convection = (PetscInt)m->convection_.kind, fraction = (PetscInt)m->fraction_.scheme, mms = 0;
   PetscInt ng = dim;
-  PetscBool pinSet = PETSC_FALSE, pin = PETSC_FALSE, rcTransient = PETSC_TRUE, hydro = PETSC_TRUE;
+  PetscBool hasBoxes = PETSC_FALSE, pinSet = PETSC_FALSE, pin = PETSC_FALSE, rcTransient = PETSC_TRUE,
+            hydro = PETSC_TRUE;
   const char *mmsNames[] = {"none", "steady", "unsteady"};
-  PetscInt nbox = 2 * dim, nvel = dim;
+  constexpr int kMaxBoxes = 8;
+  double boxes[kMaxBoxes * 6];
+  PetscInt nbox = kMaxBoxes * 2 * dim, nvel = dim;
   PetscOptionsBegin(comm, NULL, "Incompressible (mixture) flow", "holdfast");
   PetscCall(PetscOptionsReal("-flow_density", "Density of the single fluid [kg/m^3]", NULL, mix.density,
                              &mix.density, NULL));
@@ -50,8 +54,8 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, bool freeSur
                               &mms, NULL));
   PetscCall(PetscOptionsReal("-mms_viscosity", "Base viscosity mu0 of the manufactured solution [Pa s]", NULL,
                              m->mms_.viscosity, &m->mms_.viscosity, NULL));
-  PetscCall(
-      PetscOptionsRealArray("-ic_velocity", "Initial velocity [m/s]", NULL, m->icVelocity_, &nvel, NULL));
+  PetscCall(PetscOptionsRealArray("-ic_velocity", "Initial (superficial) velocity [m/s]", NULL,
+                                  m->icVelocity_, &nvel, NULL));
   PetscCall(PetscOptionsBool("-ic_hydrostatic", "Start from the hydrostatic pressure of the initial fluid",
                              NULL, hydro, &hydro, NULL));
   { // listed by -help whatever the physics; used with a free surface
@@ -67,9 +71,11 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, bool freeSur
                                 3, kFractionSchemeNames[fraction], &fraction, NULL));
     PetscCall(PetscOptionsReal("-vof_hric_angle_exponent", "HRIC angle-blend exponent C_theta [-]", NULL,
                                m->fraction_.angleExponent, &m->fraction_.angleExponent, NULL));
-    PetscCall(PetscOptionsRealArray("-ic_water_box",
-                                    "Initial water region xmin,xmax,ymin,ymax[,zmin,zmax] [m]", NULL,
-                                    m->icWaterBox_, &nbox, NULL));
+    PetscCall(
+        PetscOptionsRealArray("-ic_water_box",
+                              "Initial water: boxes xmin,xmax,ymin,ymax[,zmin,zmax], one after the other "
+                              "(up to 8) [m]",
+                              NULL, boxes, &nbox, &hasBoxes));
   }
   PetscOptionsEnd();
 
@@ -83,13 +89,21 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, bool freeSur
              "-flow_upwind_smoothing must be >= 0");
   PetscCheck(m->fraction_.angleExponent >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-vof_hric_angle_exponent must be >= 0");
-  PetscCheck(!freeSurface || nbox == 0 || nbox == 2 * dim, comm, PETSC_ERR_ARG_SIZ,
-             "-ic_water_box needs %d numbers (min,max per direction), got %" PetscInt_FMT, 2 * dim, nbox);
+  if (!hasBoxes) nbox = 0;
+  PetscCheck(!freeSurface || nbox % (2 * dim) == 0, comm, PETSC_ERR_ARG_SIZ,
+             "-ic_water_box needs %d numbers (min,max per direction) per box, got %" PetscInt_FMT, 2 * dim,
+             nbox);
+  m->icWaterBoxes_.assign(boxes, boxes + nbox);
   m->convection_.kind = (ConvectionKind)convection;
   m->fraction_.scheme = (FractionScheme)fraction;
   m->rhieChow_.transient = rcTransient;
   m->icHydrostatic_ = hydro;
-  m->icPressureTop_ = freeSurface ? m->icWaterBox_[2 * dim - 1] : 0.0;
+  {
+    const double nu = freeSurface ? mix.viscosityWater / mix.densityWater : mix.viscosity / mix.density;
+    PetscCall(m->porous_.create(comm, dim, nu, 9.81));
+    PetscCheck(!m->porous_.active() || !mms, comm, PETSC_ERR_ARG_INCOMP,
+               "-mms verifies clear fluid; use -porous_formulation none");
+  }
   if (mms) {
     m->mms_.active = true;
     m->mms_.unsteady = mms == 2;
@@ -160,20 +174,35 @@ void MixtureFlow::initialState(const CellGeom &cell, double *U) const {
     mms_.exact(cell.x, 0.0, dim_, U, &U[ip_]);
     return;
   }
-  for (int k = 0; k < dim_; ++k) U[k] = icVelocity_[k];
+  // a superficial (Darcy) velocity, like the inlets'
+  const double scale = porous_.active() ? porous_.fromSuperficial(porous_.at(cell.x).porosity) : 1.0;
+  for (int k = 0; k < dim_; ++k) U[k] = scale * icVelocity_[k];
   double c = 0;
   if (ic_ >= 0) {
-    bool inside = true;
-    for (int k = 0; k < dim_; ++k)
-      inside = inside && cell.x[k] >= icWaterBox_[2 * k] && cell.x[k] <= icWaterBox_[2 * k + 1];
-    c = inside ? 1.0 : 0.0;
+    for (size_t b = 0; b < icWaterBoxes_.size(); b += 2 * dim_) {
+      bool inside = true;
+      for (int k = 0; k < dim_; ++k)
+        inside = inside && cell.x[k] >= icWaterBoxes_[b + 2 * k] && cell.x[k] <= icWaterBoxes_[b + 2 * k + 1];
+      if (inside) c = 1.0;
+    }
     U[ic_] = c;
   }
   if (icHydrostatic_) {
-    // Hydrostatic pressure of the initial column, zero at its top (air weight neglected).
-    const double h = icPressureTop_ - cell.x[dim_ - 1];
+    // Hydrostatic pressure of the initial water, zero at its surface (air weight neglected).
+    const double h = surfaceAbove(cell.x) - cell.x[dim_ - 1];
     U[ip_] = ic_ >= 0 && h > 0 && c > 0 ? mix_.densityWater * (-gravity_[dim_ - 1]) * h : 0.0;
   }
+}
+
+double MixtureFlow::surfaceAbove(const double *x) const {
+  double top = -1e300;
+  for (size_t b = 0; b < icWaterBoxes_.size(); b += 2 * dim_) {
+    bool over = true; // the box's horizontal extent holds x
+    for (int k = 0; k < dim_ - 1; ++k)
+      over = over && x[k] >= icWaterBoxes_[b + 2 * k] && x[k] <= icWaterBoxes_[b + 2 * k + 1];
+    if (over) top = std::max(top, icWaterBoxes_[b + 2 * dim_ - 1]);
+  }
+  return top;
 }
 
 bool MixtureFlow::exactSolution(const double *x, double t, double *U) const {
@@ -183,10 +212,11 @@ bool MixtureFlow::exactSolution(const double *x, double t, double *U) const {
 }
 
 double MixtureFlow::cellCourant(const CellGeom &cell, const double *U, double dt) const {
-  // |u| dt sum(A) / (2 V): the cell-averaged face Courant number
+  // |v| dt sum(A) / (2 V) with the pore velocity v: the cell-averaged face Courant number
   double u2 = 0;
   for (int k = 0; k < dim_; ++k) u2 += U[k] * U[k];
-  return std::sqrt(u2) * dt * 0.5 * cell.sumArea / cell.volume;
+  const double pore = porous_.active() ? porous_.toInterstitial(porous_.at(cell.x).porosity) : 1.0;
+  return pore * std::sqrt(u2) * dt * 0.5 * cell.sumArea / cell.volume;
 }
 
 std::vector<Monitor> MixtureFlow::monitors() const {
@@ -202,14 +232,17 @@ std::vector<Monitor> MixtureFlow::monitors() const {
 }
 
 void MixtureFlow::cellMonitors(const CellGeom &cell, const double *U, double *v) const {
+  // Physical quantities: the pore velocity and the fluid volume n V.
+  const double n = porous_.active() ? porous_.at(cell.x).porosity : 1.0;
+  const double pore = porous_.active() ? porous_.toInterstitial(n) : 1.0;
   double u2 = 0;
-  for (int k = 0; k < dim_; ++k) u2 += U[k] * U[k];
+  for (int k = 0; k < dim_; ++k) u2 += pore * pore * U[k] * U[k];
   const double c = ic_ >= 0 ? U[ic_] : 0.0;
-  v[0] = 0.5 * mix_.rho(c) * u2 * cell.volume;
+  v[0] = 0.5 * mix_.rho(c) * u2 * n * cell.volume;
   v[1] = std::sqrt(u2);
   if (ic_ >= 0) {
-    v[2] = c * cell.volume;
-    v[3] = (1 - c) * cell.volume;
+    v[2] = c * n * cell.volume;
+    v[3] = (1 - c) * n * cell.volume;
     v[4] = c;
     v[5] = c;
     // Surge front: farthest cell of the floor layer holding mostly water.

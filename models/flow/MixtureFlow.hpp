@@ -1,7 +1,8 @@
 #pragma once
 // Incompressible Navier-Stokes for one fluid or a water/air mixture with a transported water
-// fraction (thesis ch. 2 without the porous terms). Unknowns per cell: velocity (dim), pressure,
-// and with a free surface the water fraction.
+// fraction, optionally through rigid porous zones (thesis ch. 2, formulations F1-F3 of
+// PorousMedium). Unknowns per cell: velocity (dim), pressure, and with a free surface the water
+// fraction.
 //
 // Well-balanced gravity: pressure and gravity enter every equation only through the balanced face
 // difference  delta_f = p_R - p_L - rho_f g.(x_R - x_L)  (rho_f the linear face density). The cell
@@ -16,6 +17,7 @@
 #include "models/flow/MixtureProperties.hpp"
 #include "models/flow/RhieChowFlux.hpp"
 #include "models/flow/UpwindWeight.hpp"
+#include "models/porous/PorousMedium.hpp"
 #include "models/vof/HricFaceValue.hpp"
 #include <memory>
 #include <petscsys.h>
@@ -76,7 +78,9 @@ private:
     for (int k = 0; k < dim_; ++k) s += gravity_[k] * d[k];
     return s;
   }
-  template <class S> void boundaryState(const FaceGeom &f, const S *UP, const StepContext &ctx, S *UB) const;
+  template <class S>
+  void boundaryState(const FaceGeom &f, const CellGeom &c, const S *UP, const StepContext &ctx, S *UB) const;
+  double surfaceAbove(const double *x) const; // top of the initial water above x, or -inf [m]
 
   Layout layout_;
   int dim_ = 2, ip_ = 2, ic_ = -1;
@@ -85,16 +89,16 @@ private:
   HricFaceValue fraction_;
   RhieChowFlux rhieChow_;
   UpwindWeight upwind_;
+  PorousMedium porous_;
   ManufacturedSolution mms_;
   double gravity_[3] = {0, 0, 0};
   bool pinPressure_ = false;
   std::vector<BoundaryCondition> bcs_;
   // initial condition
   double icVelocity_[3] = {0, 0, 0};
-  double icWaterBox_[6] = {0, 0, 0, 0, 0, 0};
+  std::vector<double> icWaterBoxes_; // boxes of initial water, 2 dim numbers each [m]
   bool icHydrostatic_ = true;
-  double icPressureTop_ = 0; // height at which the initial hydrostatic pressure is zero [m]
-  double floor_ = 0;         // lowest coordinate along gravity, for the surge-front monitor [m]
+  double floor_ = 0; // lowest coordinate along gravity, for the surge-front monitor [m]
 };
 
 } // namespace holdfast

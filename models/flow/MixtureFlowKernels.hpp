@@ -14,7 +14,8 @@ void MixtureFlow::faceDifferencesT(const FaceGeom &f, const S *UL, const S *UR, 
 }
 
 template <class S>
-void MixtureFlow::boundaryState(const FaceGeom &f, const S *UP, const StepContext &ctx, S *UB) const {
+void MixtureFlow::boundaryState(const FaceGeom &f, const CellGeom &c, const S *UP, const StepContext &ctx,
+                                S *UB) const {
   const BoundaryCondition &bc = bcs_[f.region];
   const int nc = layout_.components;
   for (int k = 0; k < nc; ++k) UB[k] = UP[k];
@@ -27,8 +28,13 @@ void MixtureFlow::boundaryState(const FaceGeom &f, const S *UP, const StepContex
       double u[3], p;
       mms_.exact(f.x, ctx.time, dim_, u, &p);
       for (int k = 0; k < dim_; ++k) UB[k] = u[k];
-    } else
-      for (int k = 0; k < dim_; ++k) UB[k] = bc.velocity[k];
+    } else {
+      // inlet velocities are superficial (Darcy) velocities whatever the porous formulation stores
+      const double scale = bc.kind == BoundaryKind::Inlet && porous_.active()
+                               ? porous_.fromSuperficial(porous_.at(c.x).porosity)
+                               : 1.0;
+      for (int k = 0; k < dim_; ++k) UB[k] = scale * bc.velocity[k];
+    }
     break;
   case BoundaryKind::Slip:
   case BoundaryKind::Symmetry:
@@ -50,11 +56,11 @@ void MixtureFlow::boundaryState(const FaceGeom &f, const S *UP, const StepContex
 }
 
 template <class S>
-void MixtureFlow::boundaryDifferencesT(const FaceGeom &f, const CellGeom &, const S *UP,
+void MixtureFlow::boundaryDifferencesT(const FaceGeom &f, const CellGeom &c, const S *UP,
                                        const StepContext &ctx, S *delta) const {
   const int nc = layout_.components;
   S UB[kMaxComponents];
-  boundaryState(f, UP, ctx, UB);
+  boundaryState(f, c, UP, ctx, UB);
   for (int k = 0; k < nc; ++k) delta[k] = UB[k] - UP[k];
   delta[nc] = UB[ip_] - UP[ip_] - mix_.rho(water(UP)) * gravityDot(f.d);
 }
@@ -71,9 +77,19 @@ void MixtureFlow::interiorFluxT(const FaceGeom &f, const CellGeom &cl, const Cel
   }
   const S cL = water(UL), cR = water(UR);
   const S rhoL = mix_.rho(cL), rhoR = mix_.rho(cR);
-  // Continuity: Rhie-Chow volume flux.
-  const S DL = rhieChow_.coefficient(cl, UL, dim, rhoL, viscosityAt(cl.x, cL), ctx.operatorStep());
-  const S DR = rhieChow_.coefficient(cr, UR, dim, rhoR, viscosityAt(cr.x, cR), ctx.operatorStep());
+  // Porous material of both cells and the face (clear fluid: n = 1, no resistance, all scales 1).
+  PorousMaterial mL, mR;
+  if (porous_.active()) {
+    mL = porous_.at(cl.x);
+    mR = porous_.at(cr.x);
+  }
+  const double nf = PorousMedium::face(mL.porosity, mR.porosity, lam);
+  const MomentumScales faceScale = porous_.faceScales(nf);
+  // Continuity: Rhie-Chow volume flux (the Darcy flux; F2 stores v^F and multiplies by n_f).
+  const S DL = rhieChow_.coefficient(cl, UL, dim, rhoL, viscosityAt(cl.x, cL), ctx.operatorStep(),
+                                     porous_.cellScales(mL.porosity), porous_.resistance(mL, UL, dim));
+  const S DR = rhieChow_.coefficient(cr, UR, dim, rhoR, viscosityAt(cr.x, cR), ctx.operatorStep(),
+                                     porous_.cellScales(mR.porosity), porous_.resistance(mR, UR, dim));
   const S rhoF = (1.0 - lam) * rhoL + lam * rhoR;
   const S delta = UR[ip_] - UL[ip_] - rhoF * gravityDot(d);
   S un = 0.0, Bd = 0.0;
@@ -81,7 +97,8 @@ void MixtureFlow::interiorFluxT(const FaceGeom &f, const CellGeom &cl, const Cel
     un += ((1.0 - lam) * UL[k] + lam * UR[k]) * n[k];
     Bd += ((1.0 - lam) * QL[nc * dim + k] + lam * QR[nc * dim + k]) * dhat[k];
   }
-  const S Fv = rhieChow_.flux(f.area, un, S((1.0 - lam) * DL + lam * DR), delta, Bd, dist);
+  const S Fv = porous_.continuityScale(nf) *
+               rhieChow_.flux(f.area, un, S((1.0 - lam) * DL + lam * DR), delta, Bd, dist);
   F[ip_] = Fv;
   // Donor weights of the left and right cell (smoothed upwind switch).
   const S wL = upwind_.left(Fv, f.area), wR = 1.0 - wL;
@@ -95,7 +112,7 @@ void MixtureFlow::interiorFluxT(const FaceGeom &f, const CellGeom &cl, const Cel
       dLR[k] = d[k];
       dRL[k] = -d[k];
     }
-    const S absF = wL * Fv - wR * Fv; // smooth |F| for the Courant number
+    const S absF = (wL * Fv - wR * Fv) / nf; // smooth |F| of the pore velocity for the Courant number
     S cf = 0.0;
     if (needL)
       cf += wL *
@@ -103,10 +120,10 @@ void MixtureFlow::interiorFluxT(const FaceGeom &f, const CellGeom &cl, const Cel
     if (needR)
       cf += wR * fraction_.faceValue(cR, cL, &QR[ic_ * dim], dRL, dim, 1.0 - lam,
                                      S(absF * (ctx.timeStep / cr.volume)));
-    F[ic_] = cf * Fv;
+    F[ic_] = porous_.fractionFluxScale(nf) * cf * Fv;
     rhoConv = mix_.rho(cf);
   }
-  const S mdot = rhoConv * Fv;
+  const S mdot = faceScale.convection * rhoConv * Fv;
   // Momentum: convection and viscous stress mu (grad u + grad u^T).n with non-orthogonal correction.
   const S muF = viscosityAt(f.x, S((1.0 - lam) * cL + lam * cR));
   for (int i = 0; i < dim; ++i) {
@@ -120,7 +137,7 @@ void MixtureFlow::interiorFluxT(const FaceGeom &f, const CellGeom &cl, const Cel
       normalGrad += (n[k] - dhat[k] / dn) * gik;
       transposed += gki * n[k];
     }
-    F[i] = mdot * ui - f.area * muF * (normalGrad + transposed);
+    F[i] = mdot * ui - faceScale.diffusion * f.area * muF * (normalGrad + transposed);
   }
 }
 
@@ -130,30 +147,35 @@ void MixtureFlow::boundaryFluxT(const FaceGeom &f, const CellGeom &c, const S *U
   const int nc = layout_.components, dim = dim_;
   const BoundaryCondition &bc = bcs_[f.region];
   S UB[kMaxComponents];
-  boundaryState(f, UP, ctx, UB);
+  boundaryState(f, c, UP, ctx, UB);
   const double *n = f.n, *d = f.d, dist = f.dist;
+  PorousMaterial m;
+  if (porous_.active()) m = porous_.at(c.x);
+  const MomentumScales faceScale = porous_.faceScales(m.porosity);
   double dperp = 0;
   for (int k = 0; k < dim; ++k) dperp += d[k] * n[k];
   const S cP = water(UP), rhoP = mix_.rho(cP);
   S Fv = 0.0;
   if (bc.kind == BoundaryKind::Inlet) {
     for (int k = 0; k < dim; ++k) Fv += UB[k] * n[k] * f.area;
+    Fv *= porous_.continuityScale(m.porosity);
   } else if (bc.kind == BoundaryKind::Outlet) {
-    const S D = rhieChow_.coefficient(c, UP, dim, rhoP, viscosityAt(c.x, cP), ctx.operatorStep());
+    const S D = rhieChow_.coefficient(c, UP, dim, rhoP, viscosityAt(c.x, cP), ctx.operatorStep(),
+                                      porous_.cellScales(m.porosity), porous_.resistance(m, UP, dim));
     const S delta = UB[ip_] - UP[ip_] - rhoP * gravityDot(d);
     S un = 0.0, Bd = 0.0;
     for (int k = 0; k < dim; ++k) {
       un += UP[k] * n[k];
       Bd += QP[nc * dim + k] * d[k] / dist;
     }
-    Fv = rhieChow_.flux(f.area, un, D, delta, Bd, dist);
+    Fv = porous_.continuityScale(m.porosity) * rhieChow_.flux(f.area, un, D, delta, Bd, dist);
   }
   F[ip_] = Fv;
   const bool outflow = value(Fv) >= 0;
   S rhoConv = rhoP;
   if (ic_ >= 0) {
     const S cf = outflow ? cP : UB[ic_];
-    F[ic_] = cf * Fv;
+    F[ic_] = porous_.fractionFluxScale(m.porosity) * cf * Fv;
     rhoConv = mix_.rho(cf);
   }
   // Viscous stress: normal derivative from the face value, transposed part from the cell gradient.
@@ -161,7 +183,8 @@ void MixtureFlow::boundaryFluxT(const FaceGeom &f, const CellGeom &c, const S *U
   for (int i = 0; i < dim; ++i) {
     S transposed = 0.0;
     for (int k = 0; k < dim; ++k) transposed += QP[k * dim + i] * n[k];
-    F[i] = rhoConv * Fv * (outflow ? UP[i] : UB[i]) - f.area * mu * ((UB[i] - UP[i]) / dperp + transposed);
+    F[i] = faceScale.convection * rhoConv * Fv * (outflow ? UP[i] : UB[i]) -
+           faceScale.diffusion * f.area * mu * ((UB[i] - UP[i]) / dperp + transposed);
   }
 }
 
@@ -173,11 +196,17 @@ void MixtureFlow::cellResidualT(const CellGeom &c, const S *U, const S *Udot, co
   const S cdot = ic_ >= 0 ? Udot[ic_] : S(0.0);
   double source[3] = {0, 0, 0};
   if (mms_.active) mms_.momentumSource(c.x, ctx.time, dim_, source);
-  // d(rho u)/dt = rho du/dt + u rho'(c) dc/dt; pressure and gravity through the balanced force.
+  PorousMaterial m;
+  if (porous_.active()) m = porous_.at(c.x);
+  const double transient = porous_.cellScales(m.porosity).transient;
+  const S kappa = porous_.resistance(m, U, dim_);
+  // d(rho u)/dt = rho du/dt + u rho'(c) dc/dt; pressure and gravity through the balanced force;
+  // the porous resistance rho kappa u.
   for (int i = 0; i < dim_; ++i)
-    R[i] = c.volume * (rho * Udot[i] + U[i] * mix_.drhodc() * cdot + Q[nc * dim_ + i] - source[i]);
+    R[i] = c.volume * (transient * (rho * Udot[i] + U[i] * mix_.drhodc() * cdot) + Q[nc * dim_ + i] +
+                       rho * kappa * U[i] - source[i]);
   R[ip_] = 0.0;
-  if (ic_ >= 0) R[ic_] = c.volume * Udot[ic_];
+  if (ic_ >= 0) R[ic_] = c.volume * porous_.fractionStorage(m.porosity) * Udot[ic_];
 }
 
 template <class S>

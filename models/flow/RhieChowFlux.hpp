@@ -4,9 +4,12 @@
 // delta_f the balanced face difference of pressure and gravity, B_f the interpolated cell
 // reconstruction of grad p - rho g. D = V/a_P with the cell's momentum diagonal a_P: transient
 // rho V/dt (the thesis' implicit Euler coefficient), viscous mu sum(A/|d|) and convective
-// rho |u| sum(A)/2. D depends only on the cell's own state, which keeps the stencil compact.
+// rho |u| sum(A)/2, each with the factor a porous formulation puts on its term, plus the porous
+// resistance rho kappa, so that a porosity jump creates no spurious flux. D depends only on the cell's
+// own state, which keeps the stencil compact.
 #include "holdfast/AD.hpp"
 #include "holdfast/Geometry.hpp"
+#include "models/flow/MomentumScales.hpp"
 
 namespace holdfast {
 
@@ -14,13 +17,15 @@ struct RhieChowFlux {
   bool transient = true; // include rho/dt in the momentum diagonal
 
   template <class S>
-  S coefficient(const CellGeom &c, const S *u, int dim, const S &rho, const S &mu, double dt) const {
+  S coefficient(const CellGeom &c, const S *u, int dim, const S &rho, const S &mu, double dt,
+                const MomentumScales &scale = {}, const S &resistance = S(0.0)) const {
     S speed2 = 0.0;
     for (int k = 0; k < dim; ++k) speed2 += u[k] * u[k];
     using std::sqrt;
     const S speed = sqrt(speed2 + 1e-24);
-    S a = mu * c.sumAreaOverDist / c.volume + rho * speed * (0.5 * c.sumArea / c.volume);
-    if (transient) a += rho / dt;
+    S a = scale.diffusion * mu * c.sumAreaOverDist / c.volume +
+          scale.convection * rho * speed * (0.5 * c.sumArea / c.volume) + rho * resistance;
+    if (transient) a += scale.transient * rho / dt;
     return 1.0 / a;
   }
 

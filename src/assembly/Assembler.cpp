@@ -297,7 +297,6 @@ PetscErrorCode Assembler::jacobian(const StepContext &ctx, PetscReal shift, cons
   std::fill(rowBlock_.begin(), rowBlock_.end(), 0.0);
   Block blk;
   std::vector<ADReal> UL(nc_), UR(nc_), QL(qd), QR(qd), Fad(nc_), Udad(nc_);
-  std::vector<PetscInt> rows(nc_), cols;
   // Columns of a contribution: the cell, its neighbours (through its gradients), registered before
   // the block is zeroed.
   auto registerStencil = [&](PetscInt c) {
@@ -413,57 +412,38 @@ PetscErrorCode Assembler::jacobian(const StepContext &ctx, PetscReal shift, cons
     std::fill(row, row + width, 0.0);
     for (int j = 0; j < nc_; ++j) row[p * nc_ + j] = Fad[ip].dx(j);
   }
-  // One insertion per owned cell, over exactly the preallocated pattern.
+  // The row blocks are laid out in the matrix's COO order: one copy, no searches.
   PetscCall(PetscLogEventBegin(kInsert, 0, 0, 0, 0));
-  for (PetscInt c = 0; c < mesh_.numCells; ++c) {
-    if (ownedIndex_[c] < 0) continue;
-    for (int k = 0; k < nc_; ++k) rows[k] = localIndex_[c] + k;
-    cols.clear();
-    for (PetscInt sc : stencil_[c])
-      for (int j = 0; j < nc_; ++j) cols.push_back(localIndex_[sc] + j);
-    PetscCall(MatSetValuesLocal(J, nc_, rows.data(), (PetscInt)cols.size(), cols.data(),
-                                &rowBlock_[rowOffset_[c]], INSERT_VALUES));
-  }
+  PetscCall(MatSetValuesCOO(J, rowBlock_.data(), INSERT_VALUES));
   PetscCall(PetscLogEventEnd(kInsert, 0, 0, 0, 0));
-  PetscCall(MatAssemblyBegin(J, MAT_FINAL_ASSEMBLY));
-  PetscCall(MatAssemblyEnd(J, MAT_FINAL_ASSEMBLY));
   return 0;
 }
 
+// The pattern is given once in COO form, in the order of rowBlock_ (owned cell, its equation, the
+// stencil's cells, their unknowns), so that each Jacobian is a single MatSetValuesCOO.
 PetscErrorCode Assembler::createMatrix(Mat *J) {
   DM dm = mesh_.dm;
-  PetscCall(DMSetMatrixPreallocateSkip(dm, PETSC_TRUE)); // preallocated below, for the two-ring stencil
+  PetscCall(DMSetMatrixPreallocateSkip(dm, PETSC_TRUE));
   PetscCall(DMCreateMatrix(dm, J));
   PetscCall(DMSetMatrixPreallocateSkip(dm, PETSC_FALSE));
   ISLocalToGlobalMapping l2g;
   PetscCall(DMGetLocalToGlobalMapping(dm, &l2g));
   PetscCall(MatSetLocalToGlobalMapping(*J, l2g, l2g));
-  PetscInt m, nloc, M, N;
-  PetscCall(MatGetLocalSize(*J, &m, &nloc));
-  PetscCall(MatGetSize(*J, &M, &N));
-  Mat P;
-  PetscCall(MatCreate(PetscObjectComm((PetscObject)dm), &P));
-  PetscCall(MatSetType(P, MATPREALLOCATOR));
-  PetscCall(MatSetSizes(P, m, nloc, M, N));
-  PetscCall(MatSetLocalToGlobalMapping(P, l2g, l2g));
-  PetscCall(MatSetUp(P));
-  std::vector<PetscInt> rows(nc_), cols;
-  std::vector<double> zeros;
+  std::vector<PetscInt> I, Jc;
+  I.reserve(rowBlock_.size());
+  Jc.reserve(rowBlock_.size());
   for (PetscInt c = 0; c < mesh_.numCells; ++c) {
     if (ownedIndex_[c] < 0) continue;
-    cols.clear();
-    for (PetscInt s : stencil_[c])
-      for (int j = 0; j < nc_; ++j) cols.push_back(localIndex_[s] + j);
-    for (int k = 0; k < nc_; ++k) rows[k] = localIndex_[c] + k;
-    zeros.assign(rows.size() * cols.size(), 0.0);
-    PetscCall(MatSetValuesLocal(P, nc_, rows.data(), (PetscInt)cols.size(), cols.data(), zeros.data(),
-                                INSERT_VALUES));
+    for (int r = 0; r < nc_; ++r)
+      for (PetscInt s : stencil_[c])
+        for (int j = 0; j < nc_; ++j) {
+          I.push_back(localIndex_[c] + r);
+          Jc.push_back(localIndex_[s] + j);
+        }
   }
-  PetscCall(MatAssemblyBegin(P, MAT_FINAL_ASSEMBLY));
-  PetscCall(MatAssemblyEnd(P, MAT_FINAL_ASSEMBLY));
-  PetscCall(MatPreallocatorPreallocate(P, PETSC_TRUE, *J));
-  PetscCall(MatDestroy(&P));
-  PetscCall(MatSetOption(*J, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
+  PetscCheck(I.size() == rowBlock_.size(), PETSC_COMM_SELF, PETSC_ERR_PLIB,
+             "COO pattern and row blocks differ");
+  PetscCall(MatSetPreallocationCOOLocal(*J, (PetscCount)I.size(), I.data(), Jc.data()));
   return 0;
 }
 

@@ -2,8 +2,12 @@
 #include "models/flow/ConvectionScheme.hpp"
 #include "models/flow/ManufacturedSolution.hpp"
 #include "models/flow/MixtureProperties.hpp"
+#include "models/porous/PorousZone.hpp"
+#include "models/porous/ResistanceLaw.hpp"
 #include "models/vof/HricFaceValue.hpp"
 #include <gtest/gtest.h>
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 using namespace holdfast;
@@ -121,4 +125,49 @@ TEST(HricFaceValue, ADDerivativeMatchesFiniteDifferencesOnEveryBranch) {
     }
   }
   EXPECT_GT(checked, 5000);
+}
+
+// Table 2.1 against the thesis' own numbers (ch. 2 digest section 1.3), nu = 1e-6 m^2/s.
+TEST(ResistanceLaw, ReproducesTheThesisCoefficients) {
+  ResistanceParameters engelund;
+  engelund.law = ResistanceLaw::Engelund; // glass beads, Liu et al. dam break
+  engelund.alpha = 1000, engelund.beta = 0.25, engelund.d50 = 3e-3;
+  ResistanceCoefficients c = Resistance(engelund, 0.39, 1e-6, 9.81);
+  EXPECT_NEAR(c.linear, 64.667, 1e-3);
+  EXPECT_NEAR(c.quadratic, 334.210, 1e-3);
+  ResistanceParameters ergun; // inclined rockfill dam: thesis A~ = 0.26, B~ = 180.93
+  ergun.law = ResistanceLaw::Ergun;
+  ergun.alpha = 150, ergun.beta = 1.75, ergun.d50 = 3.504e-2;
+  c = Resistance(ergun, 0.4052, 1e-6, 9.81);
+  EXPECT_NEAR(c.linear, 0.2632, 1e-4);
+  EXPECT_NEAR(c.quadratic, 180.93, 1e-2);
+  ResistanceParameters vanGent; // crushed rocks: B~ = 146.95 (the printed A~ = 12.87 is not reproducible)
+  vanGent.law = ResistanceLaw::VanGent;
+  vanGent.alpha = 1000, vanGent.beta = 1.1, vanGent.d50 = 1.59e-2;
+  EXPECT_NEAR(Resistance(vanGent, 0.49, 1e-6, 9.81).quadratic, 146.95, 1e-2);
+  ResistanceParameters permeameter; // CEDEX permeameter: A~ = n g A*, B~ = n g B*
+  permeameter.law = ResistanceLaw::HydraulicGradient;
+  permeameter.hydraulicA = 0.2729, permeameter.hydraulicB = 29.766;
+  c = Resistance(permeameter, 0.4133, 1e-6, 9.81);
+  EXPECT_NEAR(c.linear, 1.10647, 1e-5);
+  EXPECT_NEAR(c.quadratic, 120.685, 1e-3);
+  EXPECT_FALSE(CheckResistance(ergun).size());
+  ergun.d50 = 0;
+  EXPECT_TRUE(CheckResistance(ergun).size()) << "a grain law without D50 must be refused";
+}
+
+TEST(PorousZone, SignedDistanceOfBoxAndPolygon) {
+  PorousZone box;
+  const double b[4] = {0.3, 0.59, 0, 0.58};
+  std::copy(b, b + 4, box.box);
+  const double in[2] = {0.35, 0.2}, out[2] = {0.2, 0.2}, corner[2] = {0.2, 0.7};
+  EXPECT_NEAR(box.signedDistance(in, 2), 0.05, 1e-14);
+  EXPECT_NEAR(box.signedDistance(out, 2), -0.1, 1e-14);
+  EXPECT_NEAR(box.signedDistance(corner, 2), -std::hypot(0.1, 0.12), 1e-14);
+  PorousZone trapezoid; // clockwise on purpose: orientation must not matter
+  trapezoid.shape = PorousZone::Polygon;
+  trapezoid.vertices = {0, 0, 0.5, 1, 1.5, 1, 2, 0};
+  const double mid[2] = {1, 0.5}, above[2] = {1, 1.2};
+  EXPECT_NEAR(trapezoid.signedDistance(mid, 2), 0.5, 1e-14);
+  EXPECT_NEAR(trapezoid.signedDistance(above, 2), -0.2, 1e-14);
 }

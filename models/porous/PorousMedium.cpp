@@ -1,0 +1,146 @@
+#include "models/porous/PorousMedium.hpp"
+#include "models/porous/ResistanceLaw.hpp"
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+namespace holdfast {
+
+namespace {
+
+// One zone's options, -porous_zone<k>_*; false in *found when it names no shape.
+PetscErrorCode ReadZone(MPI_Comm comm, int k, int dim, double nu, double g, PorousZone *zone, bool *found) {
+  const std::string p = "-porous_zone" + std::to_string(k) + "_";
+  auto name = [&](const char *s) { return p + s; };
+  ResistanceParameters r;
+  PetscInt law = (PetscInt)r.law, nbox = 2 * dim, nvert = 64;
+  PetscBool hasBox = PETSC_FALSE, hasPolygon = PETSC_FALSE;
+  double vertices[64];
+  const std::string title = "Porous zone " + std::to_string(k) + " (options of zone 0 shown; zones 0-" +
+                            std::to_string(PorousMedium::kMaxZones - 1) + " exist)";
+  PetscOptionsBegin(comm, NULL, title.c_str(), "holdfast");
+  PetscCall(PetscOptionsRealArray(name("box").c_str(), "Box xmin,xmax,ymin,ymax[,zmin,zmax] [m]", NULL,
+                                  zone->box, &nbox, &hasBox));
+  PetscCall(PetscOptionsRealArray(name("polygon").c_str(),
+                                  "Convex polygon x0,y0,x1,y1,... (extruded along z in 3D) [m]", NULL,
+                                  vertices, &nvert, &hasPolygon));
+  PetscCall(PetscOptionsReal(name("porosity").c_str(), "Porosity n [-]", NULL, zone->porosity,
+                             &zone->porosity, NULL));
+  PetscCall(PetscOptionsEList(name("law").c_str(), "Resistance law", NULL, kResistanceLawNames,
+                              kNumResistanceLaws, kResistanceLawNames[law], &law, NULL));
+  PetscCall(PetscOptionsReal(name("linear").c_str(), "Linear resistance A~ (law coefficients) [1/s]", NULL,
+                             r.linear, &r.linear, NULL));
+  PetscCall(PetscOptionsReal(name("quadratic").c_str(), "Quadratic resistance B~ (law coefficients) [1/m]",
+                             NULL, r.quadratic, &r.quadratic, NULL));
+  PetscCall(PetscOptionsReal(name("hydraulic_a").c_str(),
+                             "A* of i = A* v + B* v^2 (law hydraulic-gradient) [s/m]", NULL, r.hydraulicA,
+                             &r.hydraulicA, NULL));
+  PetscCall(PetscOptionsReal(name("hydraulic_b").c_str(),
+                             "B* of i = A* v + B* v^2 (law hydraulic-gradient) [s^2/m^2]", NULL, r.hydraulicB,
+                             &r.hydraulicB, NULL));
+  PetscCall(PetscOptionsReal(name("d50").c_str(), "Mean grain diameter D50 [m]", NULL, r.d50, &r.d50, NULL));
+  PetscCall(PetscOptionsReal(name("alpha").c_str(), "Linear constant alpha of Ergun/Engelund/van Gent [-]",
+                             NULL, r.alpha, &r.alpha, NULL));
+  PetscCall(PetscOptionsReal(name("beta").c_str(), "Quadratic constant beta of Ergun/Engelund/van Gent [-]",
+                             NULL, r.beta, &r.beta, NULL));
+  PetscCall(PetscOptionsReal(name("kc").c_str(), "Keulegan-Carpenter number of van Gent, 0: steady flow [-]",
+                             NULL, r.keuleganCarpenter, &r.keuleganCarpenter, NULL));
+  PetscCall(PetscOptionsReal(name("permeability").c_str(),
+                             "Intrinsic permeability k (Darcy, Forchheimer) [m^2]", NULL, r.permeability,
+                             &r.permeability, NULL));
+  PetscCall(PetscOptionsReal(name("form_drag").c_str(), "Form-drag constant c_F (Forchheimer) [-]", NULL,
+                             r.formDrag, &r.formDrag, NULL));
+  PetscOptionsEnd();
+  *found = hasBox || hasPolygon;
+  if (!*found) return 0;
+  PetscCheck(!(hasBox && hasPolygon), comm, PETSC_ERR_ARG_INCOMP, "%sbox and %spolygon exclude each other",
+             p.c_str(), p.c_str());
+  if (hasBox) {
+    PetscCheck(nbox == 2 * dim, comm, PETSC_ERR_ARG_SIZ,
+               "%sbox needs %d numbers (min,max per direction), got %d", p.c_str(), 2 * dim, (int)nbox);
+    for (int d = 0; d < dim; ++d)
+      PetscCheck(zone->box[2 * d] < zone->box[2 * d + 1], comm, PETSC_ERR_ARG_OUTOFRANGE,
+                 "%sbox: min must be below max in direction %d", p.c_str(), d);
+    zone->shape = PorousZone::Box;
+  } else {
+    PetscCheck(nvert >= 6 && nvert % 2 == 0, comm, PETSC_ERR_ARG_SIZ,
+               "%spolygon needs x,y pairs of at least 3 vertices, got %d numbers", p.c_str(), (int)nvert);
+    zone->shape = PorousZone::Polygon;
+    zone->vertices.assign(vertices, vertices + nvert);
+  }
+  PetscCheck(zone->porosity > 0 && zone->porosity <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "%sporosity must lie in (0, 1], got %g", p.c_str(), zone->porosity);
+  r.law = (ResistanceLaw)law;
+  const std::string problem = CheckResistance(r);
+  PetscCheck(problem.empty(), comm, PETSC_ERR_ARG_OUTOFRANGE, "%slaw %s: %s", p.c_str(),
+             kResistanceLawNames[law], problem.c_str());
+  const ResistanceCoefficients c = Resistance(r, zone->porosity, nu, g);
+  zone->linear = c.linear;
+  zone->quadratic = c.quadratic;
+  return 0;
+}
+
+} // namespace
+
+PetscErrorCode PorousMedium::create(MPI_Comm comm, int dim, double nu, double g) {
+  dim_ = dim;
+  PetscInt form = (PetscInt)formulation_, fraction = (PetscInt)fractionForm_;
+  PetscOptionsBegin(comm, NULL, "Rigid porous media (thesis ch. 2)", "holdfast");
+  PetscCall(PetscOptionsEList("-porous_formulation",
+                              "none; f1: Darcy velocity (v^, p); f2: fluid velocity (v^F, p); f3: simplified "
+                              "(v^, p) without 1/n on the fluid terms",
+                              NULL, kPorousFormulationNames, 4, kPorousFormulationNames[form], &form, NULL));
+  PetscCall(PetscOptionsEList("-porous_fraction_form",
+                              "Water-fraction transport: conservative d(nc)/dt + div(c v^) or thesis (2.46) "
+                              "dc/dt + div(c v^/n_f)",
+                              NULL, kPorousFractionFormNames, 2, kPorousFractionFormNames[fraction],
+                              &fraction, NULL));
+  PetscCall(PetscOptionsReal("-porous_smoothing",
+                             "Width of the linear porosity ramp across zone boundaries [m]", NULL, smoothing_,
+                             &smoothing_, NULL));
+  PetscOptionsEnd();
+  PetscCheck(smoothing_ >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-porous_smoothing must be >= 0 [m]");
+  formulation_ = (PorousFormulation)form;
+  fractionForm_ = (PorousFractionForm)fraction;
+  zones_.clear();
+  for (int k = 0; k < kMaxZones; ++k) {
+    PorousZone z;
+    bool found;
+    PetscCall(ReadZone(comm, k, dim, nu, g, &z, &found));
+    if (found) zones_.push_back(z);
+  }
+  PetscCheck(zones_.empty() || active(), comm, PETSC_ERR_ARG_INCOMP,
+             "Porous zones are given but -porous_formulation is none; choose f1, f2 or f3");
+  return 0;
+}
+
+PorousMaterial PorousMedium::at(const double *x) const {
+  PorousMaterial m;
+  for (const PorousZone &z : zones_) {
+    const double d = z.signedDistance(x, dim_);
+    const double s = smoothing_ > 0 ? std::clamp(0.5 + d / smoothing_, 0.0, 1.0) : (d >= 0 ? 1.0 : 0.0);
+    if (s == 0) continue;
+    m.porosity += s * (z.porosity - m.porosity);
+    m.linear += s * (z.linear - m.linear);
+    m.quadratic += s * (z.quadratic - m.quadratic);
+  }
+  return m;
+}
+
+MomentumScales PorousMedium::cellScales(double n) const {
+  if (formulation_ != PorousFormulation::DarcyVelocity) return {};
+  return {1.0 / n, 1.0 / (n * n), 1.0 / n};
+}
+
+MomentumScales PorousMedium::faceScales(double nf) const {
+  switch (formulation_) {
+  case PorousFormulation::DarcyVelocity: // mass flux rho v^.A / n_f carrying v^/n_f; mu grad(v^/n)
+    return {1.0, 1.0 / (nf * nf), 1.0 / nf};
+  case PorousFormulation::FluidVelocity: // mass flux rho v^F.A = rho (Darcy flux) / n_f
+    return {1.0, 1.0 / nf, 1.0};
+  default:
+    return {};
+  }
+}
+
+} // namespace holdfast

@@ -1,0 +1,20 @@
+#pragma once
+// A region of rigid porous material: a box or a convex polygon (2D; extruded along z in 3D), with
+// its porosity and resistance coefficients. The signed distance to its boundary (positive inside)
+// lets the medium blend a zone into its surroundings over a smoothing width.
+#include <vector>
+
+namespace holdfast {
+
+struct PorousZone {
+  enum Shape { Box, Polygon } shape = Box;
+  double box[6] = {0, 0, 0, 0, 0, 0}; // xmin,xmax,ymin,ymax[,zmin,zmax] [m]
+  std::vector<double> vertices;       // x0,y0,x1,y1,... of a convex polygon [m]
+  double porosity = 1;                // [-]
+  double linear = 0, quadratic = 0;   // A~ [1/s], B~ [1/m]
+
+  // Exact inside; outside exact for boxes, the largest edge-line distance for polygons [m].
+  double signedDistance(const double *x, int dim) const;
+};
+
+} // namespace holdfast

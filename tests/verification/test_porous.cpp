@@ -1,0 +1,168 @@
+// Rigid porous media (thesis ch. 2), criteria of the ch. 2 digest section 5 / issue 4:
+//  1. a 1D Forchheimer channel: dp = rho g L (A* v + B* v^2) to 1e-6 relative for Q = 1...10 l/s of the
+//     CEDEX permeameter, all three formulations, Newton in <= 5 iterations (thesis IC: inlet velocity);
+//  3. a water/air tank at rest across a porous block (n: 1 -> 0.39): max |v| < 1e-8 m/s after 100
+//     steps, pressure hydrostatic to 1e-6 relative;
+//  4. zero resistance, uniform n = 0.39: F1 and F2 reproduce the clear-fluid column collapse (fraction
+//     difference < 1e-6), F3 does not.
+#include "../support/Scene.hpp"
+#include <gtest/gtest.h>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+using namespace holdfast;
+
+namespace {
+
+const char *const kFormulations[] = {"f1", "f2", "f3"};
+
+std::string Velocity(double v) { // full precision: the criterion is 1e-6
+  char s[64];
+  std::snprintf(s, sizeof s, "%.17g,0", v);
+  return s;
+}
+
+// Max over owned cells of f(cell, state), on every rank.
+template <class F> double MaxOverCells(Simulation &sim, F f) {
+  Mesh &mesh = sim.mesh();
+  Assembler &as = sim.assembler();
+  const PetscScalar *u;
+  VecGetArrayRead(sim.solution(), &u);
+  double local = 0, global;
+  for (PetscInt c = 0; c < mesh.numCells; ++c)
+    if (as.ownedIndex(c) >= 0) local = std::max(local, f(mesh.cells[c], &u[as.ownedIndex(c)]));
+  VecRestoreArrayRead(sim.solution(), &u);
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
+  return global;
+}
+
+// Least-squares slope of the pressure (component 2) along x over all owned cells.
+double PressureSlope(Simulation &sim) {
+  Mesh &mesh = sim.mesh();
+  Assembler &as = sim.assembler();
+  const PetscScalar *u;
+  VecGetArrayRead(sim.solution(), &u);
+  double s[5] = {0, 0, 0, 0, 0}, g[5]; // n, sum x, sum p, sum x^2, sum x p
+  for (PetscInt c = 0; c < mesh.numCells; ++c) {
+    if (as.ownedIndex(c) < 0) continue;
+    const double x = mesh.cells[c].x[0], p = u[as.ownedIndex(c) + 2];
+    s[0] += 1, s[1] += x, s[2] += p, s[3] += x * x, s[4] += x * p;
+  }
+  VecRestoreArrayRead(sim.solution(), &u);
+  MPI_Allreduce(s, g, 5, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
+  return (g[0] * g[4] - g[1] * g[2]) / (g[0] * g[3] - g[1] * g[1]);
+}
+
+} // namespace
+
+TEST(Porous, ForchheimerChannelMatchesTheResistanceLaw) {
+  // Permeameter material (thesis 2.3.1): n = 0.4133, A* = 0.2729 s/m, B* = 29.766 s^2/m^2, L = 2 m,
+  // cross-section 0.118237 m^2; gravity off in the momentum equation, g = 9.81 only converts i.
+  const double As = 0.2729, Bs = 29.766, L = 2.0, area = 0.118237, rho = 1000, g = 9.81;
+  const std::string base =
+      "-holdfast_physics navier-stokes -dm_plex_box_faces 40,2 -dm_plex_box_upper 2,0.1 -flow_density 1000 "
+      "-flow_viscosity 1e-3 -bc_left_type inlet -bc_right_type outlet -bc_top_type slip -bc_bottom_type slip "
+      "-porous_zone0_box 0,2,0,0.1 -porous_zone0_porosity 0.4133 -porous_zone0_law hydraulic-gradient "
+      "-porous_zone0_hydraulic_a 0.2729 -porous_zone0_hydraulic_b 29.766 -holdfast_dt 1e4 -holdfast_time_end "
+      "1e4 "
+      "-snes_rtol 1e-12 -snes_atol 1e-10 -holdfast_output out/test_porous_channel ";
+  for (const char *form : kFormulations)
+    for (double Q : {1, 2, 4, 6, 8, 10}) {
+      const double v = Q * 1e-3 / area, dpLaw = rho * g * L * (As * v + Bs * v * v);
+      const std::string vel = Velocity(v);
+      auto sim = test::Scene(base + "-porous_formulation " + form + " -bc_left_velocity " + vel +
+                             " -ic_velocity " + vel);
+      const double dp = -PressureSlope(*sim) * L;
+      const int newton = (int)test::SeriesValue("out/test_porous_channel", "newton_its");
+      PetscPrintf(PETSC_COMM_WORLD,
+                  "channel %s Q = %4.1f l/s: dp %.6f Pa, law %.6f Pa, rel. error %.2e, %d Newton\n", form, Q,
+                  dp, dpLaw, std::fabs(dp - dpLaw) / dpLaw, newton);
+      EXPECT_LT(std::fabs(dp - dpLaw) / dpLaw, 1e-6) << form << " Q = " << Q;
+      EXPECT_LE(newton, 5) << form << " Q = " << Q;
+    }
+}
+
+TEST(Porous, SimpleDriverSolvesTheChannelToo) {
+  const double v = 6e-3 / 0.118237, dpLaw = 1000 * 9.81 * 2 * (0.2729 * v + 29.766 * v * v);
+  const std::string vel = Velocity(v);
+  auto sim = test::Scene(
+      "-holdfast_physics navier-stokes -dm_plex_box_faces 40,2 -dm_plex_box_upper 2,0.1 -flow_density 1000 "
+      "-flow_viscosity 1e-3 -bc_left_type inlet -bc_right_type outlet -bc_top_type slip -bc_bottom_type slip "
+      "-porous_formulation f1 -porous_zone0_box 0,2,0,0.1 -porous_zone0_porosity 0.4133 "
+      "-porous_zone0_law hydraulic-gradient -porous_zone0_hydraulic_a 0.2729 -porous_zone0_hydraulic_b "
+      "29.766 "
+      "-holdfast_dt 1e4 -holdfast_time_end 1e4 -snes_rtol 1e-12 -snes_atol 1e-10 -holdfast_driver simple "
+      "-holdfast_output out/test_porous_simple -bc_left_velocity " +
+      vel + " -ic_velocity " + vel);
+  const double dp = -PressureSlope(*sim) * 2;
+  PetscPrintf(PETSC_COMM_WORLD, "channel SIMPLE f1 Q = 6 l/s: rel. error %.2e\n",
+              std::fabs(dp - dpLaw) / dpLaw);
+  EXPECT_LT(std::fabs(dp - dpLaw) / dpLaw, 1e-6);
+}
+
+TEST(Porous, TankAtRestAcrossAPorousBlock) {
+  const double g = 9.81, rw = 1000, ra = 1.2, h = 0.5, H = 1.0;
+  auto exact = [&](double y) { return y < h ? rw * g * (h - y) + ra * g * (H - h) : ra * g * (H - y); };
+  for (const char *form : kFormulations) {
+    auto sim =
+        test::Scene(std::string("-holdfast_physics free-surface -dm_plex_box_faces 20,20 "
+                                "-ic_water_box 0,1,0,0.5 -ic_hydrostatic 0 -holdfast_dt 1e-2 "
+                                "-holdfast_time_end 1 -holdfast_output out/test_porous_tank "
+                                "-porous_formulation ") +
+                    form +
+                    " -porous_zone0_box 0.4,0.6,0,1 -porous_zone0_porosity 0.39 -porous_zone0_law engelund "
+                    "-porous_zone0_alpha 1000 -porous_zone0_beta 0.25 -porous_zone0_d50 3e-3 "
+                    "-snes_atol 1e-11 -snes_rtol 1e-14 -ksp_type preonly -pc_type lu "
+                    "-pc_factor_mat_solver_type mumps");
+    // gauge: p = 0 in the pinned cell, the one nearest the origin (centre at h/2 above the floor)
+    const double yPin = 0.025, pmax = rw * g * h;
+    const double vmax =
+        MaxOverCells(*sim, [](const CellGeom &, const double *u) { return std::hypot(u[0], u[1]); });
+    const double dev = MaxOverCells(*sim, [&](const CellGeom &c, const double *u) {
+      return std::fabs(u[2] - (exact(c.x[1]) - exact(yPin)));
+    });
+    PetscPrintf(PETSC_COMM_WORLD, "porous tank %s: max|v| %.3e m/s, pressure deviation %.3e relative\n", form,
+                vmax, dev / pmax);
+    EXPECT_LT(vmax, 1e-8) << form;
+    EXPECT_LT(dev / pmax, 1e-6) << form;
+    EXPECT_EQ(test::SeriesValue("out/test_porous_tank", "step"), 100) << form << ": rejected steps";
+  }
+}
+
+TEST(Porous, ZeroResistanceEquivalence) {
+  // Uniform n = 0.39 without resistance: F1 (v^ = n u) and F2 (v^F = u) are the clear-fluid equations
+  // scaled; F3 advects the water with v^/n but solves Navier-Stokes for v^, so it must differ.
+  const std::string column =
+      "-holdfast_physics free-surface -dm_plex_box_faces 20,12 -dm_plex_box_upper 0.285,0.171 "
+      "-ic_water_box 0,0.057,0,0.114 -holdfast_dt 1e-3 -holdfast_time_end 0.4 -snes_rtol 1e-10 -snes_atol "
+      "1e-10 ";
+  auto fraction = [](Simulation &sim) {
+    std::map<std::pair<long, long>, double> c; // by cell centre, so that ranks do not matter
+    Mesh &mesh = sim.mesh();
+    const PetscScalar *u;
+    VecGetArrayRead(sim.solution(), &u);
+    for (PetscInt i = 0; i < mesh.numCells; ++i)
+      if (sim.assembler().ownedIndex(i) >= 0)
+        c[{std::lround(mesh.cells[i].x[0] * 1e6), std::lround(mesh.cells[i].x[1] * 1e6)}] =
+            u[sim.assembler().ownedIndex(i) + 3];
+    VecRestoreArrayRead(sim.solution(), &u);
+    return c;
+  };
+  auto clear = test::Scene(column + "-holdfast_output out/test_porous_clear");
+  const auto c0 = fraction(*clear);
+  for (const char *form : kFormulations) {
+    auto sim = test::Scene(column + "-holdfast_output out/test_porous_zero -porous_formulation " + form +
+                           " -porous_zone0_box 0,0.285,0,0.171 -porous_zone0_porosity 0.39");
+    const auto c = fraction(*sim);
+    double local = 0, diff;
+    for (const auto &[key, value] : c) local = std::max(local, std::fabs(value - c0.at(key)));
+    MPI_Allreduce(&local, &diff, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
+    PetscPrintf(PETSC_COMM_WORLD,
+                "zero resistance %s: max fraction difference to clear fluid at 0.4 s %.3e\n", form, diff);
+    if (std::string(form) == "f3")
+      EXPECT_GT(diff, 1e-2) << "F3 must not reproduce the clear-fluid collapse";
+    else
+      EXPECT_LT(diff, 1e-6) << form;
+  }
+}
