@@ -1,6 +1,8 @@
 #!/usr/bin/python3
-"""Pictures of a free-surface run: the water fraction at every snapshot (free_surface.png) and the
-surge front over time from series.csv (front.png). usage: plot_free_surface.py OUTPUT_DIR [--a 0.057]"""
+"""Pictures of a free-surface run: the water fraction at every snapshot (free_surface.png), the
+surge front over time from series.csv (front.png), and for 2D runs the water level h(x) = sum of
+c dy per cell column at every snapshot (surface.csv, one column per time).
+usage: plot_free_surface.py OUTPUT_DIR [--a 0.057] [--box xmin,xmax,ymin,ymax ...]"""
 import argparse
 import csv
 import os
@@ -18,7 +20,9 @@ import cells as cellsio  # noqa: E402
 ap = argparse.ArgumentParser()
 ap.add_argument("out")
 ap.add_argument("--a", type=float, default=0.057, help="column width for the dimensionless front [m]")
+ap.add_argument("--box", action="append", default=[], help="outline of a region, e.g. a porous zone [m]")
 a = ap.parse_args()
+boxes = [[float(v) for v in b.split(",")] for b in a.box]
 
 files = cellsio.snapshots(a.out)
 n = len(files)
@@ -36,6 +40,8 @@ for ax, f in zip(axes.flat, files):
         w = c["water"]
     ax.tricontourf(x, y, np.clip(w, 0, 1), levels=np.linspace(-1e-6, 1 + 1e-6, 11), cmap="Blues")
     ax.tricontour(x, y, w, levels=[0.5], colors="k", linewidths=0.8)
+    for b in boxes:
+        ax.add_patch(plt.Rectangle((b[0], b[2]), b[1] - b[0], b[3] - b[2], fill=False, ec="tab:brown", ls="--", lw=0.8))
     ax.set_title(f"t = {t:.3f} s", fontsize=9)
     ax.set_aspect("equal")
     ax.tick_params(labelsize=7)
@@ -43,6 +49,22 @@ for ax in list(axes.flat)[n:]:
     ax.axis("off")
 fig.tight_layout()
 fig.savefig(os.path.join(a.out, "free_surface.png"), dpi=90)
+
+levels = {}
+for f in files:
+    t, c = cellsio.load(f)
+    if "z" in c:
+        break
+    xs = np.round(c["x"], 10)
+    columns = np.unique(xs)
+    dx = np.median(np.diff(columns))  # column width of a uniform box mesh
+    levels[t] = (columns, np.array([np.sum(c["water"][xs == xc] * c["volume"][xs == xc]) / dx for xc in columns]))
+if levels:
+    times = sorted(levels)
+    with open(os.path.join(a.out, "surface.csv"), "w") as f:
+        f.write("x_m," + ",".join(f"h_m_t{t:.4g}" for t in times) + "\n")
+        for i, xc in enumerate(levels[times[0]][0]):
+            f.write(f"{xc:.6g}," + ",".join(f"{levels[t][1][i]:.6g}" for t in times) + "\n")
 
 rows = list(csv.DictReader(open(os.path.join(a.out, "series.csv"))))
 t = np.array([float(r["time_s"]) for r in rows])

@@ -36,8 +36,9 @@ add_test(NAME cli COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_
          WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 add_test(NAME cavity_ghia COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cavity.py
          $<TARGET_FILE:holdfast> ${CMAKE_SOURCE_DIR} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-add_test(NAME dambreak_3d_2ranks COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_dambreak3d.py
-         $<TARGET_FILE:holdfast> ${CMAKE_SOURCE_DIR} ${MPIEXEC_EXECUTABLE} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+add_test(NAME dambreak_3d_2ranks COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_scene3d.py
+         $<TARGET_FILE:holdfast> ${CMAKE_SOURCE_DIR} ${MPIEXEC_EXECUTABLE} dam-break-3d 0.06 --front 0.057
+         WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 
 holdfast_test(verify_simple verification/test_simple.cpp)
 holdfast_mpi_test(simple_vs_newton verify_simple)
@@ -53,3 +54,7 @@ holdfast_test(verify_porous verification/test_porous.cpp)
 add_test(NAME porous COMMAND verify_porous WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 add_test(NAME porous_2ranks COMMAND ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe $<TARGET_FILE:verify_porous>
          --gtest_filter=*Channel*:*Tank* WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+# thesis 2.3.5 on a coarse mesh: runs through, water volume int n c dV to 1e-3 (issue 4, case 9)
+add_test(NAME porous_dambreak_3d_2ranks COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_scene3d.py
+         $<TARGET_FILE:holdfast> ${CMAKE_SOURCE_DIR} ${MPIEXEC_EXECUTABLE} porous-dam-break-3d 0.05 --drift 1e-3
+         -dm_plex_box_faces 12,6,6 WORKING_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -8,8 +8,12 @@
 
 namespace holdfast {
 
-enum class BoundaryKind { Wall, Slip, Inlet, Outlet, Symmetry };
-inline const char *const kBoundaryKindNames[] = {"wall", "slip", "inlet", "outlet", "symmetry"};
+// outlet: prescribed pressure; outflow: zero-gradient velocity with the pressure extrapolated
+// hydrostatically, for an open boundary across a free surface (a fixed pressure there would drive
+// the air column through it).
+enum class BoundaryKind { Wall, Slip, Inlet, Outlet, Symmetry, Outflow };
+inline const char *const kBoundaryKindNames[] = {"wall", "slip", "inlet", "outlet", "symmetry", "outflow"};
+constexpr int kNumBoundaryKinds = 6;
 
 struct BoundaryCondition {
   std::string region;
@@ -20,7 +24,9 @@ struct BoundaryCondition {
   bool exactVelocity = false;     // velocity from the manufactured solution (verification)
 
   bool fixesPressure() const { return kind == BoundaryKind::Outlet; }
-  bool hasFlux() const { return kind == BoundaryKind::Inlet || kind == BoundaryKind::Outlet; }
+  bool hasFlux() const {
+    return kind == BoundaryKind::Inlet || kind == BoundaryKind::Outlet || kind == BoundaryKind::Outflow;
+  }
 };
 
 } // namespace holdfast

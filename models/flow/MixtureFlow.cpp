@@ -149,8 +149,8 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, bool freeSur
     std::snprintf(opt[3], sizeof opt[3], "-bc_%s_water", r.c_str());
     const std::string title = "Boundary conditions of region " + r;
     PetscOptionsBegin(comm, NULL, title.c_str(), "holdfast");
-    PetscCall(PetscOptionsEList(opt[0], "Boundary condition of this region", NULL, kBoundaryKindNames, 5,
-                                kBoundaryKindNames[kind], &kind, NULL));
+    PetscCall(PetscOptionsEList(opt[0], "Boundary condition of this region", NULL, kBoundaryKindNames,
+                                kNumBoundaryKinds, kBoundaryKindNames[kind], &kind, NULL));
     PetscCall(PetscOptionsRealArray(opt[1], "Wall or inlet velocity [m/s]", NULL, bc.velocity, &nv, NULL));
     PetscCall(PetscOptionsReal(opt[2], "Outlet pressure [Pa]", NULL, bc.pressure, &bc.pressure, NULL));
     PetscCall(PetscOptionsReal(opt[3], "Water fraction of inflow [-]", NULL, bc.water, &bc.water, NULL));

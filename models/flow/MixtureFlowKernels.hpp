@@ -41,6 +41,7 @@ void MixtureFlow::boundaryState(const FaceGeom &f, const CellGeom &c, const S *U
     for (int k = 0; k < dim_; ++k) UB[k] = UP[k] - un * f.n[k];
     break;
   case BoundaryKind::Outlet:
+  case BoundaryKind::Outflow:
     break;
   }
   // Pressure: prescribed at outlets, hydrostatically extrapolated elsewhere.
@@ -50,7 +51,8 @@ void MixtureFlow::boundaryState(const FaceGeom &f, const CellGeom &c, const S *U
     UB[ip_] = UP[ip_] + mix_.rho(water(UP)) * gravityDot(f.d);
   // Water fraction: prescribed where fluid enters, zero gradient elsewhere.
   if (ic_ >= 0) {
-    if (bc.kind == BoundaryKind::Inlet || (bc.kind == BoundaryKind::Outlet && value(un) < 0))
+    if (bc.kind == BoundaryKind::Inlet ||
+        ((bc.kind == BoundaryKind::Outlet || bc.kind == BoundaryKind::Outflow) && value(un) < 0))
       UB[ic_] = S(bc.water);
   }
 }
@@ -156,7 +158,7 @@ void MixtureFlow::boundaryFluxT(const FaceGeom &f, const CellGeom &c, const S *U
   for (int k = 0; k < dim; ++k) dperp += d[k] * n[k];
   const S cP = water(UP), rhoP = mix_.rho(cP);
   S Fv = 0.0;
-  if (bc.kind == BoundaryKind::Inlet) {
+  if (bc.kind == BoundaryKind::Inlet || bc.kind == BoundaryKind::Outflow) {
     for (int k = 0; k < dim; ++k) Fv += UB[k] * n[k] * f.area;
     Fv *= porous_.continuityScale(m.porosity);
   } else if (bc.kind == BoundaryKind::Outlet) {

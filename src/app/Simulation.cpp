@@ -353,7 +353,8 @@ PetscErrorCode Simulation::PostStep(TS ts) {
     return 0;
   }
   if (sim->opt_.cflMax <= 0) {
-    // Fixed step: after a rejected (halved) step, grow back to the requested step by 20 % a step.
+    // Fixed step: after a rejected step (TS retries at a quarter), grow back to the requested step by 20 % a
+    // step.
     PetscCall(TSSetTimeStep(ts, std::min(remaining, std::min(sim->opt_.timeStep, 1.2 * dt))));
     return 0;
   }
@@ -384,7 +385,7 @@ PetscErrorCode Simulation::Monitor(TS ts, PetscInt step, PetscReal time, Vec U, 
   PetscCall(TSGetSNESIterations(ts, &newton));
   PetscCall(TSGetKSPIterations(ts, &krylov));
   if (sim->simple_) krylov += sim->simple_->krylovIterations();
-  PetscCall(TSGetStepRejections(ts, &rejected));
+  PetscCall(TSGetStepRejections(ts, &rejected)); // by the error control or a failed nonlinear solve
   TSConvergedReason reason;
   PetscCall(TSGetConvergedReason(ts, &reason));
   PetscCall(sim->record(step, time, dt, newton, krylov, rejected, reason != TS_CONVERGED_ITERATING, U));

@@ -444,6 +444,9 @@ PetscErrorCode Assembler::createMatrix(Mat *J) {
   PetscCheck(I.size() == rowBlock_.size(), PETSC_COMM_SELF, PETSC_ERR_PLIB,
              "COO pattern and row blocks differ");
   PetscCall(MatSetPreallocationCOOLocal(*J, (PetscCount)I.size(), I.data(), Jc.data()));
+  // Assembled with explicit zeros, so that the pattern is there before the first Jacobian (coloring).
+  std::vector<PetscScalar> zeros(I.size(), 0.0);
+  PetscCall(MatSetValuesCOO(*J, zeros.data(), INSERT_VALUES));
   return 0;
 }
 

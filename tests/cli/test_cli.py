@@ -40,6 +40,13 @@ bad = [
     ("unknown driver", ["-holdfast_driver", "piso"], r"piso.*monolithic.*simple"),
     ("SIMPLE relaxation out of range", ["-holdfast_driver", "simple", "-simple_relax_pressure", "1.5"],
      r"relaxation factors must lie in \(0, 1\]"),
+    ("porous zone without a formulation", ["-porous_zone0_box", "0,0.5,0,0.5"], r"-porous_formulation is none"),
+    ("porosity out of range", ["-porous_formulation", "f1", "-porous_zone0_box", "0,0.5,0,0.5",
+                               "-porous_zone0_porosity", "1.5"], r"porosity must lie in \(0, 1\]"),
+    ("unknown resistance law", ["-porous_formulation", "f1", "-porous_zone0_box", "0,0.5,0,0.5",
+                                "-porous_zone0_law", "magic"], r"magic.*ergun|ergun.*magic"),
+    ("grain law without D50", ["-porous_formulation", "f1", "-porous_zone0_box", "0,0.5,0,0.5",
+                               "-porous_zone0_law", "ergun", "-porous_zone0_alpha", "150"], r"D50 > 0"),
 ]
 for name, args, pattern in bad:
     out = "bad_" + re.sub(r"\W", "_", name)

@@ -95,3 +95,16 @@ TEST(Jacobian, PressureOutletAndInlet) {
                          "-holdfast_time_end 0.3 -holdfast_output out/test_jacobian -pc_type lu");
   EXPECT_LT(DirectionalError(*sim), 1e-7);
 }
+
+TEST(Jacobian, PorousFormulations) {
+  // A porous block (Forchheimer resistance, a porosity jump smoothed over one cell on one side) in
+  // the lid-driven cavity: the resistance, the 1/n scalings and the Rhie-Chow coefficient.
+  for (const char *form : {"f1", "f2", "f3"}) {
+    auto sim = test::Scene(kCavity + "-flow_convection cds -porous_formulation " + form +
+                           " -porous_zone0_box 0.3,0.7,0.2,0.6 -porous_zone0_porosity 0.4"
+                           " -porous_zone0_linear 2 -porous_zone0_quadratic 5 -porous_smoothing 0.1");
+    const double e = DirectionalError(*sim);
+    PetscPrintf(PETSC_COMM_WORLD, "porous %s: relative error %g\n", form, e);
+    EXPECT_LT(e, 1e-7) << form;
+  }
+}
