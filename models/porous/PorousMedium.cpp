@@ -15,15 +15,16 @@ PetscErrorCode ReadZone(MPI_Comm comm, int k, int dim, double nu, double g, Poro
   ResistanceParameters r;
   PetscInt law = (PetscInt)r.law, nbox = 2 * dim, nvert = 64;
   PetscBool hasBox = PETSC_FALSE, hasPolygon = PETSC_FALSE;
-  double vertices[64];
-  const std::string title = "Porous zone " + std::to_string(k) + " (options of zone 0 shown; zones 0-" +
-                            std::to_string(PorousMedium::kMaxZones - 1) + " exist)";
+  double vertices[64] = {0};
+  const std::string title = "Porous zone " + std::to_string(k) + " (-help shows zone 0; zones 0-" +
+                            std::to_string(PorousMedium::kMaxZones - 1) + " take the same options)";
   PetscOptionsBegin(comm, NULL, title.c_str(), "holdfast");
   PetscCall(PetscOptionsRealArray(name("box").c_str(), "Box xmin,xmax,ymin,ymax[,zmin,zmax] [m]", NULL,
                                   zone->box, &nbox, &hasBox));
-  PetscCall(PetscOptionsRealArray(name("polygon").c_str(),
-                                  "Convex polygon x0,y0,x1,y1,... (extruded along z in 3D) [m]", NULL,
-                                  vertices, &nvert, &hasPolygon));
+  PetscCall(PetscOptionsRealArray(
+      name("polygon").c_str(),
+      "Convex polygon x0,v0,x1,v1,... in the (x, vertical) plane, extruded along y in 3D [m]", NULL, vertices,
+      &nvert, &hasPolygon));
   PetscCall(PetscOptionsReal(name("porosity").c_str(), "Porosity n [-]", NULL, zone->porosity,
                              &zone->porosity, NULL));
   PetscCall(PetscOptionsEList(name("law").c_str(), "Resistance law", NULL, kResistanceLawNames,
@@ -102,11 +103,21 @@ PetscErrorCode PorousMedium::create(MPI_Comm comm, int dim, double nu, double g)
   PetscCheck(smoothing_ >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-porous_smoothing must be >= 0 [m]");
   formulation_ = (PorousFormulation)form;
   fractionForm_ = (PorousFractionForm)fraction;
+  // Zone 0 is always read (so that -help lists its options); the others when an option names them.
+  char *all;
+  PetscCall(PetscOptionsGetAll(NULL, &all));
+  const std::string given(all);
+  PetscCall(PetscFree(all));
   zones_.clear();
   for (int k = 0; k < kMaxZones; ++k) {
+    const std::string prefix = "-porous_zone" + std::to_string(k) + "_";
+    const bool named = given.find(prefix) != std::string::npos;
+    if (k > 0 && !named) continue;
     PorousZone z;
     bool found;
     PetscCall(ReadZone(comm, k, dim, nu, g, &z, &found));
+    PetscCheck(found || !named, comm, PETSC_ERR_ARG_WRONG,
+               "Porous zone %d has options but no %sbox or %spolygon", k, prefix.c_str(), prefix.c_str());
     if (found) zones_.push_back(z);
   }
   PetscCheck(zones_.empty() || active(), comm, PETSC_ERR_ARG_INCOMP,

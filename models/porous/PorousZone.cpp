@@ -15,7 +15,9 @@ double PorousZone::signedDistance(const double *x, int dim) const {
     }
     return inside >= 0 ? inside : -std::sqrt(outside2);
   }
-  // Convex polygon of either orientation: distance to each edge line, inward positive.
+  // Convex polygon of either orientation in the (x, vertical) plane: distance to each edge line,
+  // inward positive.
+  const double px = x[0], py = x[dim - 1];
   const size_t nv = vertices.size() / 2;
   double area2 = 0;
   for (size_t i = 0; i < nv; ++i) {
@@ -28,7 +30,7 @@ double PorousZone::signedDistance(const double *x, int dim) const {
     const size_t j = (i + 1) % nv;
     const double ex = vertices[2 * j] - vertices[2 * i], ey = vertices[2 * j + 1] - vertices[2 * i + 1];
     const double len = std::hypot(ex, ey);
-    const double cross = ex * (x[1] - vertices[2 * i + 1]) - ey * (x[0] - vertices[2 * i]);
+    const double cross = ex * (py - vertices[2 * i + 1]) - ey * (px - vertices[2 * i]);
     d = std::min(d, orientation * cross / len);
   }
   return d;

@@ -1,7 +1,8 @@
 #pragma once
-// A region of rigid porous material: a box or a convex polygon (2D; extruded along z in 3D), with
-// its porosity and resistance coefficients. The signed distance to its boundary (positive inside)
-// lets the medium blend a zone into its surroundings over a smoothing width.
+// A region of rigid porous material, a box or a convex polygon in the (x, vertical) plane (extruded
+// along y in 3D, where z is vertical), with its porosity and resistance coefficients. The signed
+// distance to its boundary (positive inside) lets the medium blend a zone into its surroundings over
+// a smoothing width.
 #include <vector>
 
 namespace holdfast {
