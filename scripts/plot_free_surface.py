@@ -29,6 +29,7 @@ n = len(files)
 cols = min(3, n)
 rows = (n + cols - 1) // cols
 fig, axes = plt.subplots(rows, cols, figsize=(3.6 * cols, 2.4 * rows), squeeze=False)
+levels = {}  # 2D: time -> (column centres, water level per column)
 for ax, f in zip(axes.flat, files):
     t, c = cellsio.load(f)
     x, y = c["x"], c["y"] if "z" not in c else c["z"]
@@ -38,6 +39,10 @@ for ax, f in zip(axes.flat, files):
         x, y, w = c["x"][sel], c["z"][sel], c["water"][sel]
     else:
         w = c["water"]
+        xs = np.round(x, 10)
+        columns = np.unique(xs)
+        dx = np.median(np.diff(columns))  # column width of a uniform box mesh
+        levels[t] = (columns, np.array([np.sum(w[xs == xc] * c["volume"][xs == xc]) / dx for xc in columns]))
     ax.tricontourf(x, y, np.clip(w, 0, 1), levels=np.linspace(-1e-6, 1 + 1e-6, 11), cmap="Blues")
     ax.tricontour(x, y, w, levels=[0.5], colors="k", linewidths=0.8)
     for b in boxes:
@@ -50,15 +55,6 @@ for ax in list(axes.flat)[n:]:
 fig.tight_layout()
 fig.savefig(os.path.join(a.out, "free_surface.png"), dpi=90)
 
-levels = {}
-for f in files:
-    t, c = cellsio.load(f)
-    if "z" in c:
-        break
-    xs = np.round(c["x"], 10)
-    columns = np.unique(xs)
-    dx = np.median(np.diff(columns))  # column width of a uniform box mesh
-    levels[t] = (columns, np.array([np.sum(c["water"][xs == xc] * c["volume"][xs == xc]) / dx for xc in columns]))
 if levels:
     times = sorted(levels)
     with open(os.path.join(a.out, "surface.csv"), "w") as f:

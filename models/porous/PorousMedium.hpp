@@ -35,9 +35,6 @@ public:
   static constexpr int kMaxZones = 8;
 
   bool active() const { return formulation_ != PorousFormulation::None; }
-  PorousFormulation formulation() const { return formulation_; }
-  PorousFractionForm fractionForm() const { return fractionForm_; }
-  const std::vector<PorousZone> &zones() const { return zones_; }
 
   // Material at x: zones blended over the smoothing width, later zones on top of earlier ones.
   PorousMaterial at(const double *x) const;

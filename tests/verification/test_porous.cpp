@@ -17,6 +17,21 @@ namespace {
 
 const char *const kFormulations[] = {"f1", "f2", "f3"};
 
+// Permeameter material (thesis 2.3.1): n = 0.4133, A* = 0.2729 s/m, B* = 29.766 s^2/m^2, L = 2 m,
+// cross-section 0.118237 m^2; gravity off in the momentum equation, g = 9.81 only converts i.
+const double kLength = 2.0, kArea = 0.118237;
+double LawPressureDrop(double v) { // rho g L (A* v + B* v^2) [Pa]
+  return 1000 * 9.81 * kLength * (0.2729 * v + 29.766 * v * v);
+}
+// 1D channel of that material between slip walls, one large implicit step; inlet velocity appended.
+const std::string kChannel =
+    "-holdfast_physics navier-stokes -dm_plex_box_faces 40,2 -dm_plex_box_upper 2,0.1 -flow_density 1000 "
+    "-flow_viscosity 1e-3 -bc_left_type inlet -bc_right_type outlet -bc_top_type slip -bc_bottom_type slip "
+    "-porous_zone0_box 0,2,0,0.1 -porous_zone0_porosity 0.4133 -porous_zone0_law hydraulic-gradient "
+    "-porous_zone0_hydraulic_a 0.2729 -porous_zone0_hydraulic_b 29.766 -holdfast_dt 1e4 -holdfast_time_end "
+    "1e4 "
+    "-snes_rtol 1e-12 -snes_atol 1e-10 ";
+
 std::string Velocity(double v) { // full precision: the criterion is 1e-6
   char s[64];
   std::snprintf(s, sizeof s, "%.17g,0", v);
@@ -57,23 +72,13 @@ double PressureSlope(Simulation &sim) {
 } // namespace
 
 TEST(Porous, ForchheimerChannelMatchesTheResistanceLaw) {
-  // Permeameter material (thesis 2.3.1): n = 0.4133, A* = 0.2729 s/m, B* = 29.766 s^2/m^2, L = 2 m,
-  // cross-section 0.118237 m^2; gravity off in the momentum equation, g = 9.81 only converts i.
-  const double As = 0.2729, Bs = 29.766, L = 2.0, area = 0.118237, rho = 1000, g = 9.81;
-  const std::string base =
-      "-holdfast_physics navier-stokes -dm_plex_box_faces 40,2 -dm_plex_box_upper 2,0.1 -flow_density 1000 "
-      "-flow_viscosity 1e-3 -bc_left_type inlet -bc_right_type outlet -bc_top_type slip -bc_bottom_type slip "
-      "-porous_zone0_box 0,2,0,0.1 -porous_zone0_porosity 0.4133 -porous_zone0_law hydraulic-gradient "
-      "-porous_zone0_hydraulic_a 0.2729 -porous_zone0_hydraulic_b 29.766 -holdfast_dt 1e4 -holdfast_time_end "
-      "1e4 "
-      "-snes_rtol 1e-12 -snes_atol 1e-10 -holdfast_output out/test_porous_channel ";
   for (const char *form : kFormulations)
     for (double Q : {1, 2, 4, 6, 8, 10}) {
-      const double v = Q * 1e-3 / area, dpLaw = rho * g * L * (As * v + Bs * v * v);
+      const double v = Q * 1e-3 / kArea, dpLaw = LawPressureDrop(v);
       const std::string vel = Velocity(v);
-      auto sim = test::Scene(base + "-porous_formulation " + form + " -bc_left_velocity " + vel +
-                             " -ic_velocity " + vel);
-      const double dp = -PressureSlope(*sim) * L;
+      auto sim = test::Scene(kChannel + "-holdfast_output out/test_porous_channel -porous_formulation " +
+                             form + " -bc_left_velocity " + vel + " -ic_velocity " + vel);
+      const double dp = -PressureSlope(*sim) * kLength;
       const int newton = (int)test::SeriesValue("out/test_porous_channel", "newton_its");
       PetscPrintf(PETSC_COMM_WORLD,
                   "channel %s Q = %4.1f l/s: dp %.6f Pa, law %.6f Pa, rel. error %.2e, %d Newton\n", form, Q,
@@ -84,18 +89,13 @@ TEST(Porous, ForchheimerChannelMatchesTheResistanceLaw) {
 }
 
 TEST(Porous, SimpleDriverSolvesTheChannelToo) {
-  const double v = 6e-3 / 0.118237, dpLaw = 1000 * 9.81 * 2 * (0.2729 * v + 29.766 * v * v);
+  const double v = 6e-3 / kArea, dpLaw = LawPressureDrop(v);
   const std::string vel = Velocity(v);
-  auto sim = test::Scene(
-      "-holdfast_physics navier-stokes -dm_plex_box_faces 40,2 -dm_plex_box_upper 2,0.1 -flow_density 1000 "
-      "-flow_viscosity 1e-3 -bc_left_type inlet -bc_right_type outlet -bc_top_type slip -bc_bottom_type slip "
-      "-porous_formulation f1 -porous_zone0_box 0,2,0,0.1 -porous_zone0_porosity 0.4133 "
-      "-porous_zone0_law hydraulic-gradient -porous_zone0_hydraulic_a 0.2729 -porous_zone0_hydraulic_b "
-      "29.766 "
-      "-holdfast_dt 1e4 -holdfast_time_end 1e4 -snes_rtol 1e-12 -snes_atol 1e-10 -holdfast_driver simple "
-      "-holdfast_output out/test_porous_simple -bc_left_velocity " +
-      vel + " -ic_velocity " + vel);
-  const double dp = -PressureSlope(*sim) * 2;
+  auto sim = test::Scene(kChannel +
+                         "-holdfast_output out/test_porous_simple -porous_formulation f1 "
+                         "-holdfast_driver simple -bc_left_velocity " +
+                         vel + " -ic_velocity " + vel);
+  const double dp = -PressureSlope(*sim) * kLength;
   PetscPrintf(PETSC_COMM_WORLD, "channel SIMPLE f1 Q = 6 l/s: rel. error %.2e\n",
               std::fabs(dp - dpLaw) / dpLaw);
   EXPECT_LT(std::fabs(dp - dpLaw) / dpLaw, 1e-6);
