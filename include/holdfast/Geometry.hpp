@@ -10,6 +10,7 @@ struct CellGeom {
   double volume = 0;          // [m^3] (m^2 in 2D)
   double sumAreaOverDist = 0; // sum_f A_f / |d_f| over all faces [m] (2D: dimensionless)
   double sumArea = 0;         // sum_f A_f [m^2]
+  int region = -1;            // Gmsh volume region (index into Mesh::regions), -1 on box meshes
 };
 
 struct FaceGeom {

@@ -18,7 +18,7 @@ struct Mesh {
   std::vector<FaceGeom> faces;                       // faces touching an owned cell or a first-ring ghost
   std::vector<std::vector<int>> cellFaces;           // indices into faces, per cell (level <= 1 only)
   std::vector<int> level;                            // 0 owned, 1 face neighbour of an owned cell, 2 beyond
-  std::vector<std::string> regions;                  // boundary regions, identical on every rank
+  std::vector<std::string> regions;                  // named regions (boundary and volume), same on all ranks
   double lower[3] = {0, 0, 0}, upper[3] = {0, 0, 0}; // bounding box [m]
 
   ~Mesh();

@@ -100,7 +100,7 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, bool freeSur
   m->icHydrostatic_ = hydro;
   {
     const double nu = freeSurface ? mix.viscosityWater / mix.densityWater : mix.viscosity / mix.density;
-    PetscCall(m->porous_.create(comm, dim, nu, 9.81));
+    PetscCall(m->porous_.create(comm, dim, nu, 9.81, regions));
     PetscCheck(!m->porous_.active() || !mms, comm, PETSC_ERR_ARG_INCOMP,
                "-mms verifies clear fluid; use -porous_formulation none");
   }
@@ -175,7 +175,7 @@ void MixtureFlow::initialState(const CellGeom &cell, double *U) const {
     return;
   }
   // a superficial (Darcy) velocity, like the inlets'
-  const double scale = porous_.active() ? porous_.fromSuperficial(porous_.at(cell.x).porosity) : 1.0;
+  const double scale = porous_.active() ? porous_.fromSuperficial(porous_.at(cell).porosity) : 1.0;
   for (int k = 0; k < dim_; ++k) U[k] = scale * icVelocity_[k];
   double c = 0;
   if (ic_ >= 0) {
@@ -215,7 +215,7 @@ double MixtureFlow::cellCourant(const CellGeom &cell, const double *U, double dt
   // |v| dt sum(A) / (2 V) with the pore velocity v: the cell-averaged face Courant number
   double u2 = 0;
   for (int k = 0; k < dim_; ++k) u2 += U[k] * U[k];
-  const double pore = porous_.active() ? porous_.toInterstitial(porous_.at(cell.x).porosity) : 1.0;
+  const double pore = porous_.active() ? porous_.toInterstitial(porous_.at(cell).porosity) : 1.0;
   return pore * std::sqrt(u2) * dt * 0.5 * cell.sumArea / cell.volume;
 }
 
@@ -233,7 +233,7 @@ std::vector<Monitor> MixtureFlow::monitors() const {
 
 void MixtureFlow::cellMonitors(const CellGeom &cell, const double *U, double *v) const {
   // Physical quantities: the pore velocity and the fluid volume n V.
-  const double n = porous_.active() ? porous_.at(cell.x).porosity : 1.0;
+  const double n = porous_.active() ? porous_.at(cell).porosity : 1.0;
   const double pore = porous_.active() ? porous_.toInterstitial(n) : 1.0;
   double u2 = 0;
   for (int k = 0; k < dim_; ++k) u2 += pore * pore * U[k] * U[k];

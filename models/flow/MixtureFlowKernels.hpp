@@ -31,7 +31,7 @@ void MixtureFlow::boundaryState(const FaceGeom &f, const CellGeom &c, const S *U
     } else {
       // inlet velocities are superficial (Darcy) velocities whatever the porous formulation stores
       const double scale = bc.kind == BoundaryKind::Inlet && porous_.active()
-                               ? porous_.fromSuperficial(porous_.at(c.x).porosity)
+                               ? porous_.fromSuperficial(porous_.at(c).porosity)
                                : 1.0;
       for (int k = 0; k < dim_; ++k) UB[k] = scale * bc.velocity[k];
     }
@@ -82,16 +82,16 @@ void MixtureFlow::interiorFluxT(const FaceGeom &f, const CellGeom &cl, const Cel
   // Porous material of both cells and the face (clear fluid: n = 1, no resistance, all scales 1).
   PorousMaterial mL, mR;
   if (porous_.active()) {
-    mL = porous_.at(cl.x);
-    mR = porous_.at(cr.x);
+    mL = porous_.at(cl);
+    mR = porous_.at(cr);
   }
   const double nf = PorousMedium::face(mL.porosity, mR.porosity, lam);
   const MomentumScales faceScale = porous_.faceScales(nf);
   // Continuity: Rhie-Chow volume flux (the Darcy flux; F2 stores v^F and multiplies by n_f).
   const S DL = rhieChow_.coefficient(cl, UL, dim, rhoL, viscosityAt(cl.x, cL), ctx.operatorStep(),
-                                     porous_.cellScales(mL.porosity), porous_.resistance(mL, UL, dim));
+                                     porous_.cellScales(mL), porous_.resistance(mL, UL, dim));
   const S DR = rhieChow_.coefficient(cr, UR, dim, rhoR, viscosityAt(cr.x, cR), ctx.operatorStep(),
-                                     porous_.cellScales(mR.porosity), porous_.resistance(mR, UR, dim));
+                                     porous_.cellScales(mR), porous_.resistance(mR, UR, dim));
   const S rhoF = (1.0 - lam) * rhoL + lam * rhoR;
   const S delta = UR[ip_] - UL[ip_] - rhoF * gravityDot(d);
   S un = 0.0, Bd = 0.0;
@@ -152,7 +152,7 @@ void MixtureFlow::boundaryFluxT(const FaceGeom &f, const CellGeom &c, const S *U
   boundaryState(f, c, UP, ctx, UB);
   const double *n = f.n, *d = f.d, dist = f.dist;
   PorousMaterial m;
-  if (porous_.active()) m = porous_.at(c.x);
+  if (porous_.active()) m = porous_.at(c);
   const MomentumScales faceScale = porous_.faceScales(m.porosity);
   double dperp = 0;
   for (int k = 0; k < dim; ++k) dperp += d[k] * n[k];
@@ -163,7 +163,7 @@ void MixtureFlow::boundaryFluxT(const FaceGeom &f, const CellGeom &c, const S *U
     Fv *= porous_.continuityScale(m.porosity);
   } else if (bc.kind == BoundaryKind::Outlet) {
     const S D = rhieChow_.coefficient(c, UP, dim, rhoP, viscosityAt(c.x, cP), ctx.operatorStep(),
-                                      porous_.cellScales(m.porosity), porous_.resistance(m, UP, dim));
+                                      porous_.cellScales(m), porous_.resistance(m, UP, dim));
     const S delta = UB[ip_] - UP[ip_] - rhoP * gravityDot(d);
     S un = 0.0, Bd = 0.0;
     for (int k = 0; k < dim; ++k) {
@@ -199,8 +199,8 @@ void MixtureFlow::cellResidualT(const CellGeom &c, const S *U, const S *Udot, co
   double source[3] = {0, 0, 0};
   if (mms_.active) mms_.momentumSource(c.x, ctx.time, dim_, source);
   PorousMaterial m;
-  if (porous_.active()) m = porous_.at(c.x);
-  const double transient = porous_.cellScales(m.porosity).transient;
+  if (porous_.active()) m = porous_.at(c);
+  const double transient = porous_.cellScales(m).transient;
   const S kappa = porous_.resistance(m, U, dim_);
   // d(rho u)/dt = rho du/dt + u rho'(c) dc/dt; pressure and gravity through the balanced force;
   // the porous resistance rho kappa u.

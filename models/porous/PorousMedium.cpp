@@ -9,13 +9,15 @@ namespace holdfast {
 namespace {
 
 // One zone's options, -porous_zone<k>_*; false in *found when it names no shape.
-PetscErrorCode ReadZone(MPI_Comm comm, int k, int dim, double nu, double g, PorousZone *zone, bool *found) {
+PetscErrorCode ReadZone(MPI_Comm comm, int k, int dim, double nu, double g,
+                        const std::vector<std::string> &regions, PorousZone *zone, bool *found) {
   const std::string p = "-porous_zone" + std::to_string(k) + "_";
   auto name = [&](const char *s) { return p + s; };
   ResistanceParameters r;
   PetscInt law = (PetscInt)r.law, nbox = 2 * dim, nvert = 64;
-  PetscBool hasBox = PETSC_FALSE, hasPolygon = PETSC_FALSE;
+  PetscBool hasBox = PETSC_FALSE, hasPolygon = PETSC_FALSE, hasRegion = PETSC_FALSE;
   double vertices[64] = {0};
+  char region[256] = "";
   const std::string title = "Porous zone " + std::to_string(k) + " (-help shows zone 0; zones 0-" +
                             std::to_string(PorousMedium::kMaxZones - 1) + " take the same options)";
   PetscOptionsBegin(comm, NULL, title.c_str(), "holdfast");
@@ -25,6 +27,8 @@ PetscErrorCode ReadZone(MPI_Comm comm, int k, int dim, double nu, double g, Poro
       name("polygon").c_str(),
       "Convex polygon x0,v0,x1,v1,... in the (x, vertical) plane, extruded along y in 3D [m]", NULL, vertices,
       &nvert, &hasPolygon));
+  PetscCall(PetscOptionsString(name("region").c_str(), "Gmsh volume region (physical name) of the zone", NULL,
+                               region, region, sizeof region, &hasRegion));
   PetscCall(PetscOptionsReal(name("porosity").c_str(), "Porosity n [-]", NULL, zone->porosity,
                              &zone->porosity, NULL));
   PetscCall(PetscOptionsEList(name("law").c_str(), "Resistance law", NULL, kResistanceLawNames,
@@ -51,12 +55,23 @@ PetscErrorCode ReadZone(MPI_Comm comm, int k, int dim, double nu, double g, Poro
                              &r.permeability, NULL));
   PetscCall(PetscOptionsReal(name("form_drag").c_str(), "Form-drag constant c_F (Forchheimer) [-]", NULL,
                              r.formDrag, &r.formDrag, NULL));
+  PetscCall(PetscOptionsReal(name("added_mass").c_str(), "Added-mass coefficient C~ of (2.17) [-]", NULL,
+                             zone->addedMass, &zone->addedMass, NULL));
   PetscOptionsEnd();
-  *found = hasBox || hasPolygon;
+  *found = hasBox || hasPolygon || hasRegion;
   if (!*found) return 0;
-  PetscCheck(!(hasBox && hasPolygon), comm, PETSC_ERR_ARG_INCOMP, "%sbox and %spolygon exclude each other",
-             p.c_str(), p.c_str());
-  if (hasBox) {
+  PetscCheck(hasBox + hasPolygon + hasRegion == 1, comm, PETSC_ERR_ARG_INCOMP,
+             "%sbox, %spolygon and %sregion exclude each other", p.c_str(), p.c_str(), p.c_str());
+  if (hasRegion) {
+    const auto it = std::find(regions.begin(), regions.end(), std::string(region));
+    std::string known;
+    for (const std::string &r : regions) known += " " + r;
+    PetscCheck(it != regions.end(), comm, PETSC_ERR_ARG_WRONG,
+               "%sregion %s: the mesh has no region of that name (its regions:%s)", p.c_str(), region,
+               known.empty() ? " none; box meshes have none" : known.c_str());
+    zone->shape = PorousZone::Region;
+    zone->region = (int)(it - regions.begin());
+  } else if (hasBox) {
     PetscCheck(nbox == 2 * dim, comm, PETSC_ERR_ARG_SIZ,
                "%sbox needs %d numbers (min,max per direction), got %d", p.c_str(), 2 * dim, (int)nbox);
     for (int d = 0; d < dim; ++d)
@@ -71,6 +86,8 @@ PetscErrorCode ReadZone(MPI_Comm comm, int k, int dim, double nu, double g, Poro
   }
   PetscCheck(zone->porosity > 0 && zone->porosity <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "%sporosity must lie in (0, 1], got %g", p.c_str(), zone->porosity);
+  PetscCheck(zone->addedMass >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "%sadded_mass must be >= 0, got %g",
+             p.c_str(), zone->addedMass);
   r.law = (ResistanceLaw)law;
   const std::string problem = CheckResistance(r);
   PetscCheck(problem.empty(), comm, PETSC_ERR_ARG_OUTOFRANGE, "%slaw %s: %s", p.c_str(),
@@ -83,7 +100,8 @@ PetscErrorCode ReadZone(MPI_Comm comm, int k, int dim, double nu, double g, Poro
 
 } // namespace
 
-PetscErrorCode PorousMedium::create(MPI_Comm comm, int dim, double nu, double g) {
+PetscErrorCode PorousMedium::create(MPI_Comm comm, int dim, double nu, double g,
+                                    const std::vector<std::string> &regions) {
   dim_ = dim;
   PetscInt form = (PetscInt)formulation_, fraction = (PetscInt)fractionForm_;
   PetscOptionsBegin(comm, NULL, "Rigid porous media (thesis ch. 2)", "holdfast");
@@ -115,9 +133,10 @@ PetscErrorCode PorousMedium::create(MPI_Comm comm, int dim, double nu, double g)
     if (k > 0 && !named) continue;
     PorousZone z;
     bool found;
-    PetscCall(ReadZone(comm, k, dim, nu, g, &z, &found));
+    PetscCall(ReadZone(comm, k, dim, nu, g, regions, &z, &found));
     PetscCheck(found || !named, comm, PETSC_ERR_ARG_WRONG,
-               "Porous zone %d has options but no %sbox or %spolygon", k, prefix.c_str(), prefix.c_str());
+               "Porous zone %d has options but no %sbox, %spolygon or %sregion", k, prefix.c_str(),
+               prefix.c_str(), prefix.c_str());
     if (found) zones_.push_back(z);
   }
   PetscCheck(zones_.empty() || active(), comm, PETSC_ERR_ARG_INCOMP,
@@ -125,22 +144,31 @@ PetscErrorCode PorousMedium::create(MPI_Comm comm, int dim, double nu, double g)
   return 0;
 }
 
-PorousMaterial PorousMedium::at(const double *x) const {
+PorousMaterial PorousMedium::at(const CellGeom &cell) const {
   PorousMaterial m;
   for (const PorousZone &z : zones_) {
-    const double d = z.signedDistance(x, dim_);
-    const double s = smoothing_ > 0 ? std::clamp(0.5 + d / smoothing_, 0.0, 1.0) : (d >= 0 ? 1.0 : 0.0);
+    double s;
+    if (z.shape == PorousZone::Region)
+      s = cell.region == z.region ? 1.0 : 0.0;
+    else {
+      const double d = z.signedDistance(cell.x, dim_);
+      s = smoothing_ > 0 ? std::clamp(0.5 + d / smoothing_, 0.0, 1.0) : (d >= 0 ? 1.0 : 0.0);
+    }
     if (s == 0) continue;
     m.porosity += s * (z.porosity - m.porosity);
     m.linear += s * (z.linear - m.linear);
     m.quadratic += s * (z.quadratic - m.quadratic);
+    m.addedMass += s * (z.addedMass - m.addedMass);
   }
   return m;
 }
 
-MomentumScales PorousMedium::cellScales(double n) const {
-  if (formulation_ != PorousFormulation::DarcyVelocity) return {};
-  return {1.0 / n, 1.0 / (n * n), 1.0 / n};
+MomentumScales PorousMedium::cellScales(const PorousMaterial &m) const {
+  const double n = m.porosity;
+  // added mass rho C~/n dv^/dt, in the stored velocity (F2: v^ = n v^F)
+  const double added = formulation_ == PorousFormulation::FluidVelocity ? m.addedMass : m.addedMass / n;
+  if (formulation_ != PorousFormulation::DarcyVelocity) return {1.0 + added, 1.0, 1.0};
+  return {1.0 / n + added, 1.0 / (n * n), 1.0 / n};
 }
 
 MomentumScales PorousMedium::faceScales(double nf) const {

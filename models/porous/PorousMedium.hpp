@@ -5,12 +5,15 @@
 //   F2 (fluid velocity v^F = v^/n, 2.47-2.53 with n_Pf = n_f): plain Navier-Stokes in v^F, continuity
 //      and Rhie-Chow flux times n_f;
 //   F3 (simplified, 2.54-2.57): plain Navier-Stokes in v^.
-// The resistance is -(rho/n)(A~ + B~|v^|) v^ in all three, written in each one's velocity.
+// The resistance is -(rho/n)(A~ + B~|v^|) v^ - (rho/n) C~ dv^/dt in all three, written in each one's
+// velocity; the added mass C~ (2.17) becomes a factor on the transient term.
 // Outside every zone n = 1 and there is no resistance, so clear fluid is the special case.
 #include "holdfast/AD.hpp"
+#include "holdfast/Geometry.hpp"
 #include "models/flow/MomentumScales.hpp"
 #include "models/porous/PorousZone.hpp"
 #include <petscsys.h>
+#include <string>
 #include <vector>
 
 namespace holdfast {
@@ -25,24 +28,26 @@ inline const char *const kPorousFractionFormNames[] = {"conservative", "thesis"}
 
 struct PorousMaterial {
   double porosity = 1, linear = 0, quadratic = 0; // n [-], A~ [1/s], B~ [1/m]
+  double addedMass = 0;                           // C~ [-]
 };
 
 class PorousMedium {
 public:
   // Reads -porous_* and -porous_zone<k>_* (k = 0..kMaxZones-1); nu is the pore fluid's kinematic
-  // viscosity [m^2/s] used by the grain-based laws, g the gravity magnitude [m/s^2].
-  PetscErrorCode create(MPI_Comm comm, int dim, double nu, double g);
+  // viscosity [m^2/s] used by the grain-based laws, g the gravity magnitude [m/s^2], regions the
+  // mesh's named regions (for zones given as a Gmsh volume region).
+  PetscErrorCode create(MPI_Comm comm, int dim, double nu, double g, const std::vector<std::string> &regions);
   static constexpr int kMaxZones = 8;
 
   bool active() const { return formulation_ != PorousFormulation::None; }
 
-  // Material at x: zones blended over the smoothing width, later zones on top of earlier ones.
-  PorousMaterial at(const double *x) const;
+  // Material of a cell: zones blended over the smoothing width, later zones on top of earlier ones.
+  PorousMaterial at(const CellGeom &cell) const;
   // Porosity of a face between cells of porosity nL and nR (linear interpolation, thesis 2.3).
   static double face(double nL, double nR, double lambda) { return (1 - lambda) * nL + lambda * nR; }
 
-  MomentumScales cellScales(double n) const;  // transient, and cell estimates of the others
-  MomentumScales faceScales(double nf) const; // convection and diffusion at a face
+  MomentumScales cellScales(const PorousMaterial &m) const; // transient, and cell estimates of the others
+  MomentumScales faceScales(double nf) const;               // convection and diffusion at a face
   double continuityScale(double nf) const {
     return formulation_ == PorousFormulation::FluidVelocity ? nf : 1.0;
   }

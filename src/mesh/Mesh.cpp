@@ -238,6 +238,12 @@ PetscErrorCode CreateMesh(MPI_Comm comm, Mesh *mesh) {
     if (fromFile) PetscCall(DMGetLabel(dm, r.c_str(), &l));
     labels.push_back(l);
   }
+  for (PetscInt c = 0; fromFile && c < nCells; ++c)
+    for (size_t r = 0; r < labels.size() && mesh->cells[c].region < 0; ++r) {
+      PetscInt v;
+      PetscCall(DMLabelGetValue(labels[r], c, &v));
+      if (v >= 0) mesh->cells[c].region = (int)r;
+    }
 
   // Faces.
   int unnamed = 0; // a boundary face outside every named region (checked on all ranks below)

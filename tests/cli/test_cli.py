@@ -47,6 +47,10 @@ bad = [
                                 "-porous_zone0_law", "magic"], r"magic.*ergun|ergun.*magic"),
     ("grain law without D50", ["-porous_formulation", "f1", "-porous_zone0_box", "0,0.5,0,0.5",
                                "-porous_zone0_law", "ergun", "-porous_zone0_alpha", "150"], r"D50 > 0"),
+    ("porous region the mesh lacks", ["-porous_formulation", "f1", "-porous_zone0_region", "rock"],
+     r"no region of that name"),
+    ("negative added mass", ["-porous_formulation", "f1", "-porous_zone0_box", "0,0.5,0,0.5",
+                             "-porous_zone0_added_mass", "-1"], r"added_mass must be >= 0"),
 ]
 for name, args, pattern in bad:
     out = "bad_" + re.sub(r"\W", "_", name)

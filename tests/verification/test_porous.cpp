@@ -5,10 +5,13 @@
 //     steps, pressure hydrostatic to 1e-6 relative;
 //  4. zero resistance, uniform n = 0.39: F1 and F2 reproduce the clear-fluid column collapse (fraction
 //     difference < 1e-6), F3 does not.
+// and of the model: a zone given as a Gmsh volume region equals the same zone given as a box; the added
+// mass C~ (2.17) enters the transient exactly; each water-fraction form conserves its own volume.
 #include "../support/Scene.hpp"
 #include <gtest/gtest.h>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 
 using namespace holdfast;
@@ -24,13 +27,13 @@ double LawPressureDrop(double v) { // rho g L (A* v + B* v^2) [Pa]
   return 1000 * 9.81 * kLength * (0.2729 * v + 29.766 * v * v);
 }
 // 1D channel of that material between slip walls, one large implicit step; inlet velocity appended.
-const std::string kChannel =
+const std::string kChannelFlow =
     "-holdfast_physics navier-stokes -dm_plex_box_faces 40,2 -dm_plex_box_upper 2,0.1 -flow_density 1000 "
     "-flow_viscosity 1e-3 -bc_left_type inlet -bc_right_type outlet -bc_top_type slip -bc_bottom_type slip "
-    "-porous_zone0_box 0,2,0,0.1 -porous_zone0_porosity 0.4133 -porous_zone0_law hydraulic-gradient "
-    "-porous_zone0_hydraulic_a 0.2729 -porous_zone0_hydraulic_b 29.766 -holdfast_dt 1e4 -holdfast_time_end "
-    "1e4 "
-    "-snes_rtol 1e-12 -snes_atol 1e-10 ";
+    "-porous_zone0_porosity 0.4133 -porous_zone0_law hydraulic-gradient -porous_zone0_hydraulic_a 0.2729 "
+    "-porous_zone0_hydraulic_b 29.766 -holdfast_dt 1e4 -holdfast_time_end 1e4 -snes_rtol 1e-12 -snes_atol "
+    "1e-10 ";
+const std::string kChannel = kChannelFlow + "-porous_zone0_box 0,2,0,0.1 ";
 
 std::string Velocity(double v) { // full precision: the criterion is 1e-6
   char s[64];
@@ -67,6 +70,34 @@ double PressureSlope(Simulation &sim) {
   VecRestoreArrayRead(sim.solution(), &u);
   MPI_Allreduce(s, g, 5, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
   return (g[0] * g[4] - g[1] * g[2]) / (g[0] * g[3] - g[1] * g[1]);
+}
+
+// Integral over owned cells of f(cell, state), on every rank.
+template <class F> double SumOverCells(Simulation &sim, F f) {
+  Mesh &mesh = sim.mesh();
+  Assembler &as = sim.assembler();
+  const PetscScalar *u;
+  VecGetArrayRead(sim.solution(), &u);
+  double local = 0, global;
+  for (PetscInt c = 0; c < mesh.numCells; ++c)
+    if (as.ownedIndex(c) >= 0) local += f(mesh.cells[c], &u[as.ownedIndex(c)]);
+  VecRestoreArrayRead(sim.solution(), &u);
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
+  return global;
+}
+
+// Pressure by cell centre (rank independent).
+std::map<std::pair<long, long>, double> PressureByCentre(Simulation &sim) {
+  std::map<std::pair<long, long>, double> p;
+  Mesh &mesh = sim.mesh();
+  const PetscScalar *u;
+  VecGetArrayRead(sim.solution(), &u);
+  for (PetscInt i = 0; i < mesh.numCells; ++i)
+    if (sim.assembler().ownedIndex(i) >= 0)
+      p[{std::lround(mesh.cells[i].x[0] * 1e6), std::lround(mesh.cells[i].x[1] * 1e6)}] =
+          u[sim.assembler().ownedIndex(i) + 2];
+  VecRestoreArrayRead(sim.solution(), &u);
+  return p;
 }
 
 } // namespace
@@ -164,5 +195,94 @@ TEST(Porous, ZeroResistanceEquivalence) {
       EXPECT_GT(diff, 1e-2) << "F3 must not reproduce the clear-fluid collapse";
     else
       EXPECT_LT(diff, 1e-6) << form;
+  }
+}
+
+TEST(Porous, RegionZoneEqualsBoxZone) {
+  // The channel with porous material only in 0.6 < x < 1.4, once as a box and once as the Gmsh region
+  // "rock" of the same cells (tests/data/labelled-channel.geo): the same solution to round-off.
+  PetscMPIInt rank;
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  const std::string msh = "out/labelled-channel.msh";
+  if (!rank) {
+    const std::string cmd = "gmsh -v 0 -2 " HOLDFAST_SOURCE_DIR "/tests/data/labelled-channel.geo -o " + msh;
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  }
+  MPI_Barrier(PETSC_COMM_WORLD);
+  const std::string vel = Velocity(6e-3 / kArea);
+  const std::string common = kChannelFlow + "-porous_formulation f1 -bc_left_velocity " + vel +
+                             " -ic_velocity " + vel +
+                             " -ksp_type preonly -pc_type lu -pc_factor_mat_solver_type mumps ";
+  auto box = test::Scene(common + "-holdfast_output out/test_porous_box -porous_zone0_box 0.6,1.4,0,0.1");
+  auto region = test::Scene(common + "-holdfast_output out/test_porous_region -dm_plex_filename " + msh +
+                            " -porous_zone0_region rock");
+  const auto pb = PressureByCentre(*box), pr = PressureByCentre(*region);
+  double local = 0, scale = 0, diff, pmax;
+  for (const auto &[key, value] : pb) {
+    local = std::max(local, std::fabs(value - pr.at(key)));
+    scale = std::max(scale, std::fabs(value));
+  }
+  MPI_Allreduce(&local, &diff, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
+  MPI_Allreduce(&scale, &pmax, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
+  PetscPrintf(PETSC_COMM_WORLD, "region zone against box zone: max pressure difference %.3e of %.3f Pa\n",
+              diff, pmax);
+  EXPECT_GT(pmax, 100.0); // the zone resists
+  EXPECT_LT(diff, 1e-9 * pmax);
+}
+
+TEST(Porous, AddedMassScalesTheTransient) {
+  // One implicit Euler step of the uniform channel from u0 to the inlet's u1: the pressure gradient is
+  // rho (1 + C~)/n (u1 - u0)/dt + rho g (A* u1 + B* u1^2) under F1 and F2 (the Darcy-velocity
+  // transient), rho (1 + C~/n) (u1 - u0)/dt + the same resistance under F3 (transient in v^).
+  const double n = 0.4133, C = 0.2074, u0 = 0.02, u1 = 0.05, dt = 0.5, rho = 1000;
+  for (const char *form : kFormulations) {
+    auto sim = test::Scene(kChannel + "-holdfast_output out/test_porous_added_mass -porous_formulation " +
+                           form + " -porous_zone0_added_mass 0.2074 -bc_left_velocity " + Velocity(u1) +
+                           " -ic_velocity " + Velocity(u0) + " -holdfast_dt 0.5 -holdfast_time_end 0.5");
+    const double inertia = std::string(form) == "f3" ? 1 + C / n : (1 + C) / n;
+    const double exact = rho * inertia * (u1 - u0) / dt + LawPressureDrop(u1) / kLength;
+    const double slope = -PressureSlope(*sim);
+    PetscPrintf(PETSC_COMM_WORLD, "added mass %s: dp/dx %.6f Pa/m, exact %.6f Pa/m, rel. error %.2e\n", form,
+                slope, exact, std::fabs(slope - exact) / exact);
+    EXPECT_LT(std::fabs(slope - exact) / exact, 1e-6) << form;
+  }
+}
+
+TEST(Porous, EachFractionFormConservesItsVolume) {
+  // A short dam break into a porous block with a sharp jump (n 1 -> 0.39): the conservative form keeps the
+  // water volume int n c dV; the thesis' (2.46) keeps int c dV instead and so changes the water volume
+  // once water enters the block.
+  const std::string scene =
+      "-holdfast_physics free-surface -dm_plex_box_faces 30,20 -dm_plex_box_upper 0.892,0.58 "
+      "-bc_top_type outlet -bc_top_pressure 0 -bc_top_water 0 -ic_water_box 0,0.28,0,0.3 -ic_hydrostatic 0 "
+      "-porous_formulation f1 -porous_zone0_box 0.30,0.59,0,0.58 -porous_zone0_porosity 0.39 "
+      "-porous_zone0_law engelund -porous_zone0_alpha 1000 -porous_zone0_beta 0.25 -porous_zone0_d50 3e-3 "
+      "-holdfast_dt 2e-3 -holdfast_time_end 0.3 -snes_rtol 1e-10 -snes_atol 1e-12 "
+      "-holdfast_output out/test_porous_fraction_form -porous_fraction_form ";
+  auto porosity = [](const CellGeom &c) { return c.x[0] > 0.30 && c.x[0] < 0.59 ? 0.39 : 1.0; };
+  const int ic = 3;
+  auto water = [&](Simulation &sim) {
+    return SumOverCells(sim,
+                        [&](const CellGeom &c, const double *u) { return porosity(c) * u[ic] * c.volume; });
+  };
+  auto fractions = [&](Simulation &sim) {
+    return SumOverCells(sim, [&](const CellGeom &c, const double *u) { return u[ic] * c.volume; });
+  };
+  for (const char *form : {"conservative", "thesis"}) {
+    auto sim = test::Scene(scene + form, false);
+    const double water0 = water(*sim), fraction0 = fractions(*sim);
+    ASSERT_EQ(sim->run(), 0);
+    const double dWater = std::fabs(water(*sim) - water0) / water0;
+    const double dFraction = std::fabs(fractions(*sim) - fraction0) / fraction0;
+    PetscPrintf(PETSC_COMM_WORLD,
+                "fraction form %s: int n c dV changed %.3e, int c dV changed %.3e (relative)\n", form, dWater,
+                dFraction);
+    if (std::string(form) == "conservative") {
+      EXPECT_LT(dWater, 1e-8);
+      EXPECT_GT(dFraction, 1e-2); // water has entered the block
+    } else {
+      EXPECT_LT(dFraction, 1e-8);
+      EXPECT_GT(dWater, 1e-2);
+    }
   }
 }

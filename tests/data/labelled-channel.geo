@@ -1,0 +1,38 @@
+// A 2 m x 0.1 m channel whose middle 0.8 m is a porous region named in the mesh ("rock"), for the
+// per-region porosity test: structured quads of 0.05 m, 40 x 2 like the box channel.
+Point(1) = {0, 0, 0};
+Point(2) = {0.6, 0, 0};
+Point(3) = {1.4, 0, 0};
+Point(4) = {2, 0, 0};
+Point(5) = {2, 0.1, 0};
+Point(6) = {1.4, 0.1, 0};
+Point(7) = {0.6, 0.1, 0};
+Point(8) = {0, 0.1, 0};
+Line(1) = {1, 2};
+Line(2) = {2, 3};
+Line(3) = {3, 4};
+Line(4) = {4, 5};
+Line(5) = {5, 6};
+Line(6) = {6, 7};
+Line(7) = {7, 8};
+Line(8) = {8, 1};
+Line(9) = {2, 7};
+Line(10) = {3, 6};
+Curve Loop(1) = {1, 9, 7, 8};
+Curve Loop(2) = {2, 10, 6, -9};
+Curve Loop(3) = {3, 4, 5, -10};
+Plane Surface(1) = {1};
+Plane Surface(2) = {2};
+Plane Surface(3) = {3};
+Transfinite Curve {1, 7} = 13;
+Transfinite Curve {2, 6} = 17;
+Transfinite Curve {3, 5} = 13;
+Transfinite Curve {4, 8, 9, 10} = 3;
+Transfinite Surface {1, 2, 3};
+Recombine Surface {1, 2, 3};
+Physical Curve("left") = {8};
+Physical Curve("right") = {4};
+Physical Curve("bottom") = {1, 2, 3};
+Physical Curve("top") = {5, 6, 7};
+Physical Surface("clear") = {1, 3};
+Physical Surface("rock") = {2};
