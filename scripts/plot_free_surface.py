@@ -1,7 +1,7 @@
 #!/usr/bin/python3
-"""Pictures of a free-surface run: the water fraction at every snapshot (free_surface.png), the
-surge front over time from series.csv (front.png), and for 2D runs the water level h(x) = sum of
-c dy per cell column at every snapshot (surface.csv, one column per time).
+"""Pictures of a free-surface run: the water (or, of a granular run, the soil) fraction at every snapshot
+(free_surface.png), the surge front over time from series.csv (front.png), and for 2D runs the level
+h(x) = sum of c dy per cell column at every snapshot (surface.csv, one column per time).
 usage: plot_free_surface.py OUTPUT_DIR [--a 0.057] [--box xmin,xmax,ymin,ymax ...]"""
 import argparse
 import csv
@@ -32,13 +32,14 @@ fig, axes = plt.subplots(rows, cols, figsize=(3.6 * cols, 2.4 * rows), squeeze=F
 levels = {}  # 2D: time -> (column centres, water level per column)
 for ax, f in zip(axes.flat, files):
     t, c = cellsio.load(f)
+    phase = "soil" if "soil" in c else "water"
     x, y = c["x"], c["y"] if "z" not in c else c["z"]
     if "z" in c:  # 3D: the mid-plane in y
         ys = np.unique(np.round(c["y"], 10))
         sel = np.isclose(c["y"], ys[len(ys) // 2])
-        x, y, w = c["x"][sel], c["z"][sel], c["water"][sel]
+        x, y, w = c["x"][sel], c["z"][sel], c[phase][sel]
     else:
-        w = c["water"]
+        w = c[phase]
         xs = np.round(x, 10)
         columns = np.unique(xs)
         dx = np.median(np.diff(columns))  # column width of a uniform box mesh

@@ -15,7 +15,7 @@ function(holdfast_mpi_test name exe)
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 endfunction()
 
-holdfast_test(unit_closures unit/test_closures.cpp)
+holdfast_test(unit_closures unit/test_closures.cpp unit/test_granular_closures.cpp)
 add_test(NAME unit_closures COMMAND unit_closures)
 
 holdfast_test(verify_jacobian verification/test_jacobian.cpp)
@@ -49,6 +49,12 @@ holdfast_test(verify_integrators verification/test_integrators.cpp)
 add_test(NAME integrators COMMAND verify_integrators WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 add_test(NAME integrators_2ranks COMMAND ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe $<TARGET_FILE:verify_integrators>
          --gtest_filter=*Ida* WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+
+holdfast_test(verify_displacement verification/test_displacement.cpp)
+add_test(NAME displacement COMMAND verify_displacement WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+
+holdfast_test(verify_granular verification/test_granular.cpp)
+add_test(NAME granular COMMAND verify_granular WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 
 holdfast_test(verify_porous verification/test_porous.cpp)
 add_test(NAME porous COMMAND verify_porous WORKING_DIRECTORY ${CMAKE_BINARY_DIR})

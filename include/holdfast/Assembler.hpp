@@ -24,6 +24,13 @@ public:
                           const PetscScalar *Udot, Mat J);
   PetscErrorCode createMatrix(Mat *J);
 
+  // Reconstructed gradients of every cell of a local state (nq*dim per cell, as the kernels' Q).
+  const double *cellGradients(const PetscScalar *U, const StepContext &ctx) {
+    gradients(U, ctx);
+    return Q_.data();
+  }
+  int numGradientValues() const { return nq_ * dim_; }
+
   PetscInt ownedIndex(PetscInt cell) const { return ownedIndex_[cell]; } // into a global vector array
   PetscInt localIndex(PetscInt cell) const { return localIndex_[cell]; } // into a local vector array
   const std::vector<PetscInt> &neighbours(PetscInt cell) const { return neighbours_[cell]; }

@@ -25,6 +25,9 @@ struct StepContext {
   // enters only limiters and scalings (HRIC's Courant blend, the gauge row).
   double fixedOperatorStep = 0;
   double operatorStep() const { return fixedOperatorStep > 0 ? fixedOperatorStep : timeStep; }
+  // Iteration of the nonlinear solve that evaluates this Jacobian (-1: unknown, or a residual), so that a
+  // model may linearise by Picard in the first iterations and by Newton after them.
+  int nonlinearIteration = -1;
 };
 
 // Signatures shared by both scalar types; see MixtureFlow for what each one means.
@@ -66,6 +69,10 @@ public:
   // Scalars monitored every step (CSV columns): a value per cell, reduced over the mesh.
   virtual std::vector<Monitor> monitors() const { return {}; }
   virtual void cellMonitors(const CellGeom &, const double *, double *) const {}
+  // Derived cell quantities written with each snapshot (e.g. strains), computed from a cell's state and
+  // its reconstructed gradients Q; names are CSV columns.
+  virtual std::vector<std::string> derivedFields() const { return {}; }
+  virtual void cellDerived(const CellGeom &, const double *, const double *, double *) const {}
 
   HOLDFAST_PHYSICS_KERNELS(double, = 0)
   HOLDFAST_PHYSICS_KERNELS(ADReal, = 0)

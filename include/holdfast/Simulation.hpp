@@ -46,7 +46,7 @@ public:
                                   double fixedOperatorStep = 0);
   // dF/dU + shift dF/dUdot into B (A assembled too when it is another matrix).
   PetscErrorCode evaluateJacobian(double time, double dt, double shift, Vec U, Vec Udot, Mat A, Mat B,
-                                  double fixedOperatorStep = 0);
+                                  double fixedOperatorStep = 0, int nonlinearIteration = -1);
 
   static PetscErrorCode IFunction(TS, PetscReal, Vec, Vec, Vec, void *);
   static PetscErrorCode IJacobian(TS, PetscReal, Vec, Vec, PetscReal, Mat, Mat, void *);

@@ -6,8 +6,9 @@
 
 namespace holdfast {
 
-PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, bool freeSurface,
+PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
                                    std::unique_ptr<Physics> *physics) {
+  const bool freeSurface = kind != Kind::SinglePhase;
   const int dim = mesh.dim;
   const std::vector<std::string> &regions = mesh.regions;
   auto m = std::make_unique<MixtureFlow>();
@@ -16,21 +17,28 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, bool freeSur
   m->layout_.dim = dim;
   m->layout_.add("velocity", dim);
   m->ip_ = m->layout_.add("pressure", 1);
-  if (freeSurface) m->ic_ = m->layout_.add("water", 1);
+  m->granular_ = kind == Kind::Granular;
+  if (m->granular_) m->phase_ = "soil";
+  if (freeSurface) m->ic_ = m->layout_.add(m->phase_, 1);
   PetscCheck(m->layout_.components <= kMaxComponents, comm, PETSC_ERR_SUP,
              "MixtureFlow holds at most %d unknowns", kMaxComponents);
   MixtureProperties &mix = m->mix_;
   mix.twoPhase = freeSurface;
+  if (m->granular_) mix.densityHeavy = 2650;
   m->gravity_[dim - 1] = freeSurface ? -9.81 : 0.0;
 
   PetscInt convection = (PetscInt)m->convection_.kind, fraction = (PetscInt)m->fraction_.scheme, mms = 0;
   PetscInt ng = dim;
   PetscBool hasBoxes = PETSC_FALSE, pinSet = PETSC_FALSE, pin = PETSC_FALSE, rcTransient = PETSC_TRUE,
-            hydro = PETSC_TRUE;
+            rcHarmonic = kind == Kind::Granular ? PETSC_TRUE : PETSC_FALSE, hydro = PETSC_TRUE;
   const char *mmsNames[] = {"none", "steady", "unsteady"};
   constexpr int kMaxBoxes = 8;
   double boxes[kMaxBoxes * 6];
-  PetscInt nbox = kMaxBoxes * 2 * dim, nvel = dim;
+  PetscInt nbox = kMaxBoxes * 2 * dim, nvel = dim, interpolation = (PetscInt)mix.interpolation.kind,
+           faceViscosity =
+               (PetscInt)(kind == Kind::Granular ? FaceViscosityKind::Harmonic : m->faceViscosity_.kind);
+  double dxRef = 0;
+  const std::string icBoxOption = "-ic_" + m->phase_ + "_box";
   PetscOptionsBegin(comm, NULL, "Incompressible (mixture) flow", "holdfast");
   PetscCall(PetscOptionsReal("-flow_density", "Density of the single fluid [kg/m^3]", NULL, mix.density,
                              &mix.density, NULL));
@@ -44,6 +52,15 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, bool freeSur
   PetscCall(PetscOptionsReal("-flow_upwind_smoothing",
                              "Velocity width of the smoothed upwind switch, 0 for a hard switch [m/s]", NULL,
                              m->upwind_.velocityScale, &m->upwind_.velocityScale, NULL));
+  PetscCall(PetscOptionsEList(
+      "-flow_face_viscosity",
+      "Face viscosity from the cells': arithmetic or harmonic mean (default for granular)", NULL,
+      kFaceViscosityNames, 2, kFaceViscosityNames[faceViscosity], &faceViscosity, NULL));
+  PetscCall(
+      PetscOptionsBool("-flow_rhiechow_harmonic",
+                       "Rhie-Chow face coefficient as the inverse of the interpolated momentum diagonals "
+                       "(default: interpolated coefficients; on for granular)",
+                       NULL, rcHarmonic, &rcHarmonic, NULL));
   PetscCall(PetscOptionsBool("-flow_rhiechow_transient",
                              "Include rho/dt in the Rhie-Chow momentum coefficient (thesis: yes)", NULL,
                              rcTransient, &rcTransient, NULL));
@@ -59,29 +76,60 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, bool freeSur
   PetscCall(PetscOptionsBool("-ic_hydrostatic", "Start from the hydrostatic pressure of the initial fluid",
                              NULL, hydro, &hydro, NULL));
   { // listed by -help whatever the physics; used with a free surface
-    PetscCall(PetscOptionsReal("-vof_density_water", "Density of water [kg/m^3]", NULL, mix.densityWater,
-                               &mix.densityWater, NULL));
-    PetscCall(PetscOptionsReal("-vof_density_air", "Density of air [kg/m^3]", NULL, mix.densityAir,
-                               &mix.densityAir, NULL));
-    PetscCall(PetscOptionsReal("-vof_viscosity_water", "Viscosity of water [Pa s]", NULL, mix.viscosityWater,
-                               &mix.viscosityWater, NULL));
-    PetscCall(PetscOptionsReal("-vof_viscosity_air", "Viscosity of air [Pa s]", NULL, mix.viscosityAir,
-                               &mix.viscosityAir, NULL));
+    PetscCall(PetscOptionsReal("-vof_density_water", "Density of water [kg/m^3]", NULL, mix.densityHeavy,
+                               &mix.densityHeavy, NULL));
+    PetscCall(PetscOptionsReal("-vof_density_air", "Density of air [kg/m^3]", NULL, mix.densityLight,
+                               &mix.densityLight, NULL));
+    PetscCall(PetscOptionsReal("-vof_viscosity_water", "Viscosity of water [Pa s]", NULL, mix.viscosityHeavy,
+                               &mix.viscosityHeavy, NULL));
+    PetscCall(PetscOptionsReal("-vof_viscosity_air", "Viscosity of air [Pa s]", NULL, mix.viscosityLight,
+                               &mix.viscosityLight, NULL));
     PetscCall(PetscOptionsEList("-vof_scheme", "Face value of the water fraction", NULL, kFractionSchemeNames,
                                 3, kFractionSchemeNames[fraction], &fraction, NULL));
     PetscCall(PetscOptionsReal("-vof_hric_angle_exponent", "HRIC angle-blend exponent C_theta [-]", NULL,
                                m->fraction_.angleExponent, &m->fraction_.angleExponent, NULL));
     PetscCall(
-        PetscOptionsRealArray("-ic_water_box",
-                              "Initial water: boxes xmin,xmax,ymin,ymax[,zmin,zmax], one after the other "
-                              "(up to 8) [m]",
+        PetscOptionsRealArray(icBoxOption.c_str(),
+                              ("Initial " + m->phase_ +
+                               ": boxes xmin,xmax,ymin,ymax[,zmin,zmax], one after the other (up to 8) [m]")
+                                  .c_str(),
                               NULL, boxes, &nbox, &hasBoxes));
+    PetscCall(PetscOptionsEList(
+        "-vof_interpolation", "Mixture rule of density and viscosity: linear (3.36) or arctan (3.52)", NULL,
+        kInterpolationNames, 2, kInterpolationNames[interpolation], &interpolation, NULL));
+    PetscCall(PetscOptionsReal("-vof_interpolation_steepness", "Steepness N of the arctan rule [-]", NULL,
+                               mix.interpolation.steepness, &mix.interpolation.steepness, NULL));
+    PetscCall(PetscOptionsReal("-vof_interpolation_shift",
+                               "Shift M of the arctan rule, steepest at c = 0.5 + M, in (-0.5, 0.5) [-]",
+                               NULL, mix.interpolation.shift, &mix.interpolation.shift, NULL));
+    PetscCall(PetscOptionsReal("-vof_interpolation_reference_size",
+                               "Scale N with the cell size, N dx/dx_ref (3.54); 0: N as given [m]", NULL,
+                               dxRef, &dxRef, NULL));
+  }
+  if (m->granular_) {
+    PetscCall(PetscOptionsReal("-granular_density", "Density of the soil [kg/m^3]", NULL, mix.densityHeavy,
+                               &mix.densityHeavy, NULL));
   }
   PetscOptionsEnd();
+  mix.interpolation.kind = (InterpolationKind)interpolation;
+  PetscCheck(mix.interpolation.steepness > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-vof_interpolation_steepness must be positive");
+  PetscCheck(std::fabs(mix.interpolation.shift) < 0.5, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-vof_interpolation_shift must lie in (-0.5, 0.5), got %g", mix.interpolation.shift);
+  PetscCheck(dxRef >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-vof_interpolation_reference_size must be >= 0 [m]");
+  if (dxRef > 0) { // (3.54) with the mesh's smallest cell size
+    double local = 1e300, dx;
+    for (PetscInt c = 0; c < mesh.numCells; ++c)
+      local = std::min(local, std::pow(mesh.cells[c].volume, 1.0 / dim));
+    PetscCallMPI(MPI_Allreduce(&local, &dx, 1, MPI_DOUBLE, MPI_MIN, comm));
+    mix.interpolation.steepness *= dx / dxRef;
+  }
+  if (m->granular_) PetscCall(m->granularRheology_.create(comm));
 
-  PetscCheck(mix.density > 0 && mix.densityWater > 0 && mix.densityAir > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+  PetscCheck(mix.density > 0 && mix.densityHeavy > 0 && mix.densityLight > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "Densities must be positive [kg/m^3]");
-  PetscCheck(mix.viscosity > 0 && mix.viscosityWater > 0 && mix.viscosityAir > 0, comm,
+  PetscCheck(mix.viscosity > 0 && mix.viscosityHeavy > 0 && mix.viscosityLight > 0, comm,
              PETSC_ERR_ARG_OUTOFRANGE, "Viscosities must be positive [Pa s]");
   PetscCheck(m->convection_.blending >= 0 && m->convection_.blending <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-flow_blending must lie in [0, 1], got %g", m->convection_.blending);
@@ -91,15 +139,17 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, bool freeSur
              "-vof_hric_angle_exponent must be >= 0");
   if (!hasBoxes) nbox = 0;
   PetscCheck(!freeSurface || nbox % (2 * dim) == 0, comm, PETSC_ERR_ARG_SIZ,
-             "-ic_water_box needs %d numbers (min,max per direction) per box, got %" PetscInt_FMT, 2 * dim,
-             nbox);
+             "%s needs %d numbers (min,max per direction) per box, got %" PetscInt_FMT, icBoxOption.c_str(),
+             2 * dim, nbox);
   m->icWaterBoxes_.assign(boxes, boxes + nbox);
   m->convection_.kind = (ConvectionKind)convection;
   m->fraction_.scheme = (FractionScheme)fraction;
   m->rhieChow_.transient = rcTransient;
+  m->rhieChow_.harmonic = rcHarmonic;
+  m->faceViscosity_.kind = (FaceViscosityKind)faceViscosity;
   m->icHydrostatic_ = hydro;
   {
-    const double nu = freeSurface ? mix.viscosityWater / mix.densityWater : mix.viscosity / mix.density;
+    const double nu = freeSurface ? mix.viscosityHeavy / mix.densityHeavy : mix.viscosity / mix.density;
     PetscCall(m->porous_.create(comm, dim, nu, 9.81, regions));
     PetscCheck(!m->porous_.active() || !mms, comm, PETSC_ERR_ARG_INCOMP,
                "-mms verifies clear fluid; use -porous_formulation none");
@@ -188,9 +238,9 @@ void MixtureFlow::initialState(const CellGeom &cell, double *U) const {
     U[ic_] = c;
   }
   if (icHydrostatic_) {
-    // Hydrostatic pressure of the initial water, zero at its surface (air weight neglected).
+    // Hydrostatic pressure of the initial water (soil), zero at its surface (air weight neglected).
     const double h = surfaceAbove(cell.x) - cell.x[dim_ - 1];
-    U[ip_] = ic_ >= 0 && h > 0 && c > 0 ? mix_.densityWater * (-gravity_[dim_ - 1]) * h : 0.0;
+    U[ip_] = ic_ >= 0 && h > 0 && c > 0 ? mix_.densityHeavy * (-gravity_[dim_ - 1]) * h : 0.0;
   }
 }
 
@@ -222,10 +272,10 @@ double MixtureFlow::cellCourant(const CellGeom &cell, const double *U, double dt
 std::vector<Monitor> MixtureFlow::monitors() const {
   std::vector<Monitor> m = {{"kinetic_energy_J", Monitor::Sum}, {"max_speed_m_s", Monitor::Max}};
   if (ic_ >= 0) {
-    m.push_back({"water_volume_m3", Monitor::Sum});
+    m.push_back({phase_ + "_volume_m3", Monitor::Sum});
     m.push_back({"air_volume_m3", Monitor::Sum});
-    m.push_back({"min_water", Monitor::Min});
-    m.push_back({"max_water", Monitor::Max});
+    m.push_back({"min_" + phase_, Monitor::Min});
+    m.push_back({"max_" + phase_, Monitor::Max});
     m.push_back({"front_m", Monitor::Max});
   }
   return m;
@@ -245,7 +295,7 @@ void MixtureFlow::cellMonitors(const CellGeom &cell, const double *U, double *v)
     v[3] = (1 - c) * n * cell.volume;
     v[4] = c;
     v[5] = c;
-    // Surge front: farthest cell of the floor layer holding mostly water.
+    // Surge front (run-out): farthest cell of the floor layer holding mostly water (soil).
     const double h = std::pow(cell.volume, 1.0 / dim_);
     v[6] = (c >= 0.5 && cell.x[dim_ - 1] - floor_ < 0.75 * h) ? cell.x[0] : -1e300;
   }

@@ -13,10 +13,12 @@
 #include "holdfast/Physics.hpp"
 #include "models/flow/BoundaryCondition.hpp"
 #include "models/flow/ConvectionScheme.hpp"
+#include "models/flow/FaceViscosity.hpp"
 #include "models/flow/ManufacturedSolution.hpp"
 #include "models/flow/MixtureProperties.hpp"
 #include "models/flow/RhieChowFlux.hpp"
 #include "models/flow/UpwindWeight.hpp"
+#include "models/granular/GranularRheology.hpp"
 #include "models/porous/PorousMedium.hpp"
 #include "models/vof/HricFaceValue.hpp"
 #include <memory>
@@ -28,8 +30,9 @@ class MixtureFlow : public PhysicsT<MixtureFlow> {
 public:
   static constexpr int kMaxComponents = 8; // size of the boundary-state buffers
   // Reads the -flow_*, -vof_*, -mms_*, -ic_* and -bc_<region>_* options.
-  static PetscErrorCode create(MPI_Comm comm, const Mesh &mesh, bool freeSurface,
-                               std::unique_ptr<Physics> *physics);
+  // What the fluid is: one phase; water and air; or a rigid-perfectly-plastic soil and air (thesis ch. 3).
+  enum class Kind { SinglePhase, FreeSurface, Granular };
+  static PetscErrorCode create(MPI_Comm comm, const Mesh &mesh, Kind kind, std::unique_ptr<Physics> *physics);
 
   const Layout &layout() const override { return layout_; }
   int numGradients() const override { return layout_.components + 1; }
@@ -70,8 +73,19 @@ public:
 
 private:
   template <class S> S water(const S *U) const { return ic_ >= 0 ? U[ic_] : S(0.0); }
-  template <class S> S viscosityAt(const double *x, const S &c) const {
-    return mms_.active ? S(mms_.viscosityAt(x)) : mix_.mu(c);
+  // Viscosity of a cell: the mixture rule of its phase fraction, with the granular soil's apparent
+  // viscosity from the cell's pressure and velocity gradient (Q) under -holdfast_physics granular. In the
+  // first -granular_picard_iterations of a solve the Jacobian takes that viscosity as a constant (Picard).
+  template <class S>
+  S cellViscosity(const CellGeom &c, const S *U, const S *Q, const StepContext &ctx) const {
+    if (mms_.active) return S(mms_.viscosityAt(c.x));
+    if (!granular_) return mix_.mu(water(U));
+    const int dd = dim_ * dim_;
+    if (ctx.nonlinearIteration < 0 || ctx.nonlinearIteration >= granularRheology_.picardIterations)
+      return mix_.mu(water(U), granularRheology_.viscosity(U[ip_], Q, dim_));
+    double grad[9];
+    for (int k = 0; k < dd; ++k) grad[k] = value(Q[k]);
+    return mix_.mu(water(U), S(granularRheology_.viscosity(value(U[ip_]), grad, dim_)));
   }
   double gravityDot(const double *d) const {
     double s = 0;
@@ -88,8 +102,12 @@ private:
   ConvectionScheme convection_;
   HricFaceValue fraction_;
   RhieChowFlux rhieChow_;
+  FaceViscosity faceViscosity_;
   UpwindWeight upwind_;
   PorousMedium porous_;
+  bool granular_ = false; // the heavy phase is a rigid-perfectly-plastic soil
+  GranularRheology granularRheology_;
+  std::string phase_ = "water"; // name of the heavy phase's field and monitors
   ManufacturedSolution mms_;
   double gravity_[3] = {0, 0, 0};
   bool pinPressure_ = false;

@@ -88,10 +88,11 @@ void MixtureFlow::interiorFluxT(const FaceGeom &f, const CellGeom &cl, const Cel
   const double nf = PorousMedium::face(mL.porosity, mR.porosity, lam);
   const MomentumScales faceScale = porous_.faceScales(nf);
   // Continuity: Rhie-Chow volume flux (the Darcy flux; F2 stores v^F and multiplies by n_f).
-  const S DL = rhieChow_.coefficient(cl, UL, dim, rhoL, viscosityAt(cl.x, cL), ctx.operatorStep(),
-                                     porous_.cellScales(mL), porous_.resistance(mL, UL, dim));
-  const S DR = rhieChow_.coefficient(cr, UR, dim, rhoR, viscosityAt(cr.x, cR), ctx.operatorStep(),
-                                     porous_.cellScales(mR), porous_.resistance(mR, UR, dim));
+  const S muL = cellViscosity(cl, UL, QL, ctx), muR = cellViscosity(cr, UR, QR, ctx);
+  const S DL = rhieChow_.coefficient(cl, UL, dim, rhoL, muL, ctx.operatorStep(), porous_.cellScales(mL),
+                                     porous_.resistance(mL, UL, dim));
+  const S DR = rhieChow_.coefficient(cr, UR, dim, rhoR, muR, ctx.operatorStep(), porous_.cellScales(mR),
+                                     porous_.resistance(mR, UR, dim));
   const S rhoF = (1.0 - lam) * rhoL + lam * rhoR;
   const S delta = UR[ip_] - UL[ip_] - rhoF * gravityDot(d);
   S un = 0.0, Bd = 0.0;
@@ -100,7 +101,7 @@ void MixtureFlow::interiorFluxT(const FaceGeom &f, const CellGeom &cl, const Cel
     Bd += ((1.0 - lam) * QL[nc * dim + k] + lam * QR[nc * dim + k]) * dhat[k];
   }
   const S Fv = porous_.continuityScale(nf) *
-               rhieChow_.flux(f.area, un, S((1.0 - lam) * DL + lam * DR), delta, Bd, dist);
+               rhieChow_.flux(f.area, un, rhieChow_.faceCoefficient(DL, DR, lam), delta, Bd, dist);
   F[ip_] = Fv;
   // Donor weights of the left and right cell (smoothed upwind switch).
   const S wL = upwind_.left(Fv, f.area), wR = 1.0 - wL;
@@ -127,7 +128,8 @@ void MixtureFlow::interiorFluxT(const FaceGeom &f, const CellGeom &cl, const Cel
   }
   const S mdot = faceScale.convection * rhoConv * Fv;
   // Momentum: convection and viscous stress mu (grad u + grad u^T).n with non-orthogonal correction.
-  const S muF = viscosityAt(f.x, S((1.0 - lam) * cL + lam * cR));
+  // face viscosity from the cells' (a granular viscosity belongs to a cell's strain rate and pressure)
+  const S muF = mms_.active ? S(mms_.viscosityAt(f.x)) : faceViscosity_.average(muL, muR, lam);
   for (int i = 0; i < dim; ++i) {
     S ui = 0.0;
     if (needL) ui += wL * convection_.faceValue(UL[i], UR[i], &QL[i * dim], &QR[i * dim], d, dim, lam, true);
@@ -162,7 +164,7 @@ void MixtureFlow::boundaryFluxT(const FaceGeom &f, const CellGeom &c, const S *U
     for (int k = 0; k < dim; ++k) Fv += UB[k] * n[k] * f.area;
     Fv *= porous_.continuityScale(m.porosity);
   } else if (bc.kind == BoundaryKind::Outlet) {
-    const S D = rhieChow_.coefficient(c, UP, dim, rhoP, viscosityAt(c.x, cP), ctx.operatorStep(),
+    const S D = rhieChow_.coefficient(c, UP, dim, rhoP, cellViscosity(c, UP, QP, ctx), ctx.operatorStep(),
                                       porous_.cellScales(m), porous_.resistance(m, UP, dim));
     const S delta = UB[ip_] - UP[ip_] - rhoP * gravityDot(d);
     S un = 0.0, Bd = 0.0;
@@ -181,7 +183,7 @@ void MixtureFlow::boundaryFluxT(const FaceGeom &f, const CellGeom &c, const S *U
     rhoConv = mix_.rho(cf);
   }
   // Viscous stress: normal derivative from the face value, transposed part from the cell gradient.
-  const S mu = viscosityAt(f.x, cP);
+  const S mu = mms_.active ? S(mms_.viscosityAt(f.x)) : cellViscosity(c, UP, QP, ctx);
   for (int i = 0; i < dim; ++i) {
     S transposed = 0.0;
     for (int k = 0; k < dim; ++k) transposed += QP[k * dim + i] * n[k];
@@ -205,7 +207,7 @@ void MixtureFlow::cellResidualT(const CellGeom &c, const S *U, const S *Udot, co
   // d(rho u)/dt = rho du/dt + u rho'(c) dc/dt; pressure and gravity through the balanced force;
   // the porous resistance rho kappa u.
   for (int i = 0; i < dim_; ++i)
-    R[i] = c.volume * (transient * (rho * Udot[i] + U[i] * mix_.drhodc() * cdot) + Q[nc * dim_ + i] +
+    R[i] = c.volume * (transient * (rho * Udot[i] + U[i] * mix_.drhodc(cw) * cdot) + Q[nc * dim_ + i] +
                        rho * kappa * U[i] - source[i]);
   R[ip_] = 0.0;
   if (ic_ >= 0) R[ic_] = c.volume * porous_.fractionStorage(m.porosity) * Udot[ic_];
@@ -214,7 +216,7 @@ void MixtureFlow::cellResidualT(const CellGeom &c, const S *U, const S *Udot, co
 template <class S>
 void MixtureFlow::pinResidualT(const CellGeom &c, const S *U, const StepContext &ctx, S *R) const {
   // Scaled like a continuity row, D sum(A/|d|) with D ~ dt/rho.
-  const double rhoRef = mix_.twoPhase ? mix_.densityWater : mix_.density;
+  const double rhoRef = mix_.twoPhase ? mix_.densityHeavy : mix_.density;
   R[ip_] = U[ip_] * (c.sumAreaOverDist * ctx.timeStep / rhoRef);
 }
 

@@ -15,6 +15,15 @@ namespace holdfast {
 
 struct RhieChowFlux {
   bool transient = true; // include rho/dt in the momentum diagonal
+  // Face coefficient from the cells' D: their linear interpolation, or the inverse of the interpolated
+  // diagonals 1/((1 - lambda)/D_L + lambda/D_R). Next to a nearly rigid cell the second keeps D_f as
+  // small as the rigid side's, so a pressure jump against it drives no spurious flux into the light side.
+  bool harmonic = false;
+
+  template <class S> S faceCoefficient(const S &DL, const S &DR, double lambda) const {
+    if (!harmonic) return (1.0 - lambda) * DL + lambda * DR;
+    return 1.0 / ((1.0 - lambda) / DL + lambda / DR);
+  }
 
   template <class S>
   S coefficient(const CellGeom &c, const S *u, int dim, const S &rho, const S &mu, double dt,

@@ -239,12 +239,16 @@ PetscErrorCode Simulation::IJacobian(TS ts, PetscReal t, Vec U, Vec Udot, PetscR
   PetscReal dt;
   PetscCall(TSGetTimeStep(ts, &dt));
   auto *sim = static_cast<Simulation *>(ctx);
-  PetscCall(sim->evaluateJacobian(t, dt, shift, U, Udot, A, B, sim->operatorStep_));
+  SNES snes;
+  PetscInt it;
+  PetscCall(TSGetSNES(ts, &snes));
+  PetscCall(SNESGetIterationNumber(snes, &it));
+  PetscCall(sim->evaluateJacobian(t, dt, shift, U, Udot, A, B, sim->operatorStep_, (int)it));
   return 0;
 }
 
 PetscErrorCode Simulation::evaluateJacobian(double t, double dt, double shift, Vec U, Vec Udot, Mat A, Mat B,
-                                            double fixedOperatorStep) {
+                                            double fixedOperatorStep, int nonlinearIteration) {
   DM dm = mesh_.dm;
   Vec Ul;
   PetscCall(DMGetLocalVector(dm, &Ul));
@@ -252,7 +256,7 @@ PetscErrorCode Simulation::evaluateJacobian(double t, double dt, double shift, V
   const PetscScalar *u, *ud;
   PetscCall(VecGetArrayRead(Ul, &u));
   PetscCall(VecGetArrayRead(Udot, &ud));
-  StepContext sc{t, dt, fixedOperatorStep};
+  StepContext sc{t, dt, fixedOperatorStep, nonlinearIteration};
   PetscCall(assembler_->jacobian(sc, shift, u, ud, B));
   PetscCall(VecRestoreArrayRead(Udot, &ud));
   PetscCall(VecRestoreArrayRead(Ul, &u));

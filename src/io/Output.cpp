@@ -5,22 +5,36 @@
 
 namespace holdfast {
 
-PetscErrorCode WriteSnapshot(const Mesh &mesh, const Physics &physics, const Assembler &assembler, Vec U,
+PetscErrorCode WriteSnapshot(const Mesh &mesh, const Physics &physics, Assembler &assembler, Vec U,
                              double time, int index, const std::string &dir) {
   MPI_Comm comm = PetscObjectComm((PetscObject)mesh.dm);
   const Layout &L = physics.layout();
-  const int dim = mesh.dim, nc = L.components, width = dim + 1 + nc;
-  std::vector<double> rows;
-  const PetscScalar *u;
+  const std::vector<std::string> derived = physics.derivedFields();
+  const int dim = mesh.dim, nc = L.components, nd = (int)derived.size(), width = dim + 1 + nc + nd;
+  std::vector<double> rows, values(nd);
+  Vec Ul;
+  PetscCall(DMGetLocalVector(mesh.dm, &Ul));
+  PetscCall(DMGlobalToLocal(mesh.dm, U, INSERT_VALUES, Ul));
+  const PetscScalar *u, *ul;
   PetscCall(VecGetArrayRead(U, &u));
+  PetscCall(VecGetArrayRead(Ul, &ul));
+  StepContext ctx;
+  ctx.time = time;
+  const double *Q = nd ? assembler.cellGradients(ul, ctx) : nullptr;
+  const int qd = assembler.numGradientValues();
   for (PetscInt c = 0; c < mesh.numCells; ++c) {
     const PetscInt o = assembler.ownedIndex(c);
     if (o < 0) continue;
     for (int k = 0; k < dim; ++k) rows.push_back(mesh.cells[c].x[k]);
     rows.push_back(mesh.cells[c].volume);
     for (int k = 0; k < nc; ++k) rows.push_back(u[o + k]);
+    if (nd)
+      physics.cellDerived(mesh.cells[c], &ul[assembler.localIndex(c)], &Q[(size_t)c * qd], values.data());
+    for (int k = 0; k < nd; ++k) rows.push_back(values[k]);
   }
+  PetscCall(VecRestoreArrayRead(Ul, &ul));
   PetscCall(VecRestoreArrayRead(U, &u));
+  PetscCall(DMRestoreLocalVector(mesh.dm, &Ul));
   PetscMPIInt rank, size;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   PetscCallMPI(MPI_Comm_size(comm, &size));
@@ -47,6 +61,7 @@ PetscErrorCode WriteSnapshot(const Mesh &mesh, const Physics &physics, const Ass
       for (int k = 0; k < f.components; ++k)
         f.components > 1 ? fprintf(fp, ",%s_%s", f.name.c_str(), axes[k])
                          : fprintf(fp, ",%s", f.name.c_str());
+    for (const std::string &d : derived) fprintf(fp, ",%s", d.c_str());
     fprintf(fp, "\n");
     for (size_t i = 0; i < all.size(); i += width) {
       for (int k = 0; k < width; ++k) fprintf(fp, k ? ",%.10g" : "%.10g", all[i + k]);

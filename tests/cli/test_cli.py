@@ -49,6 +49,11 @@ bad = [
                                "-porous_zone0_law", "ergun", "-porous_zone0_alpha", "150"], r"D50 > 0"),
     ("porous region the mesh lacks", ["-porous_formulation", "f1", "-porous_zone0_region", "rock"],
      r"no region of that name"),
+    ("friction angle of 90 degrees", ["-holdfast_physics", "granular", "-granular_friction_angle", "90"],
+     r"friction_angle must lie in \[0, 90\)"),
+    ("non-positive m_c", ["-holdfast_physics", "granular", "-granular_mc", "0"], r"granular_mc must be positive"),
+    ("arctan shift out of range", ["-holdfast_physics", "granular", "-vof_interpolation_shift", "0.7"],
+     r"shift must lie in \(-0.5, 0.5\)"),
     ("negative added mass", ["-porous_formulation", "f1", "-porous_zone0_box", "0,0.5,0,0.5",
                              "-porous_zone0_added_mass", "-1"], r"added_mass must be >= 0"),
 ]

@@ -56,7 +56,7 @@ TEST(MixtureProperties, LinearRules) {
   EXPECT_DOUBLE_EQ(m.rho(1.0), 1000.0);
   EXPECT_DOUBLE_EQ(m.rho(0.0), 1.2);
   EXPECT_DOUBLE_EQ(m.mu(0.5), 0.5 * (1e-3 + 1e-5));
-  EXPECT_DOUBLE_EQ(m.drhodc(), 998.8);
+  EXPECT_DOUBLE_EQ(m.drhodc(0.3), 998.8);
 }
 
 TEST(ManufacturedSolution, SourceMatchesFiniteDifferencesOfTheExactFields) {

@@ -108,3 +108,27 @@ TEST(Jacobian, PorousFormulations) {
     EXPECT_LT(e, 1e-7) << form;
   }
 }
+
+TEST(Jacobian, GranularSoil) {
+  // A soil column in air (thesis ch. 3): viscosity from the Drucker-Prager yield stress of the cell
+  // pressure over the strain rate of its velocity gradient, Papanastasiou-regularised, blended by the
+  // arctan rule with harmonic face viscosities and Rhie-Chow coefficients. lambda_dot = |eps| has a kink
+  // at eps = 0 that only the strain-rate floor smooths, and a nearly rigid cell's strain rate is far
+  // below what a difference quotient's step changes it by; so the floor is raised here, to 1e-2 1/s with
+  // m_c = 1e-2 s (m_c lambda_dot ~ 1e-4: the series branch) and to 1 1/s with m_c = 1e2 s (the
+  // exponential branch). The closures' derivatives at rest are checked in unit_closures.
+  for (const char *regime : {"-granular_mc 1e-2 -granular_strain_rate_floor 1e-2",
+                             "-granular_mc 1e2 -granular_strain_rate_floor 1"}) {
+    auto sim =
+        test::Scene("-holdfast_physics granular -dm_plex_box_faces 12,8 -dm_plex_box_upper 0.6,0.2 "
+                    "-ic_soil_box 0,0.2,0,0.1 -ic_velocity 0.05,0.02 -vof_scheme upwind "
+                    "-vof_interpolation arctan -vof_interpolation_steepness 25 -vof_interpolation_shift "
+                    "-0.45 -granular_friction_angle 19.8 -granular_cohesion 10 -bc_top_type outlet "
+                    "-bc_right_type outlet -holdfast_dt 1e-4 -holdfast_time_end 3e-4 -holdfast_output "
+                    "out/test_jacobian -pc_type lu -pc_factor_mat_solver_type mumps " +
+                    std::string(regime));
+    const double e = DirectionalError(*sim);
+    PetscPrintf(PETSC_COMM_WORLD, "granular %s: relative error %g\n", regime, e);
+    EXPECT_LT(e, 1e-6) << regime;
+  }
+}

@@ -1,0 +1,20 @@
+#pragma once
+// Viscosity at a face from the two cells': arithmetic (1 - lambda) mu_L + lambda mu_R, or harmonic
+// 1/((1 - lambda)/mu_L + lambda/mu_R). Between a nearly rigid soil (mu ~ 1e9 Pa s) and air (1e-5 Pa s)
+// the arithmetic mean glues the air to the soil through a face of 5e8 Pa s; the harmonic mean keeps the
+// shear stress continuous across the face, as a series of two layers does.
+namespace holdfast {
+
+enum class FaceViscosityKind { Arithmetic, Harmonic };
+inline const char *const kFaceViscosityNames[] = {"arithmetic", "harmonic"};
+
+struct FaceViscosity {
+  FaceViscosityKind kind = FaceViscosityKind::Arithmetic;
+
+  template <class S> S average(const S &muL, const S &muR, double lambda) const {
+    if (kind == FaceViscosityKind::Arithmetic) return (1.0 - lambda) * muL + lambda * muR;
+    return 1.0 / ((1.0 - lambda) / muL + lambda / muR);
+  }
+};
+
+} // namespace holdfast

@@ -1,0 +1,61 @@
+#include "models/granular/DisplacementKinematics.hpp"
+#include "models/granular/EulerianStrain.hpp"
+#include <cmath>
+
+namespace holdfast {
+
+PetscErrorCode DisplacementKinematics::create(MPI_Comm comm, const Mesh &mesh,
+                                              std::unique_ptr<Physics> *physics) {
+  PetscCheck(mesh.dim == 2, comm, PETSC_ERR_SUP, "-holdfast_physics kinematics is 2D");
+  auto m = std::make_unique<DisplacementKinematics>();
+  m->layout_.dim = 2;
+  m->layout_.add("displacement", 2);
+  static const char *const motions[] = {"shear", "rotation"};
+  PetscInt motion = 0, nc = 2;
+  PetscInt form = (PetscInt)m->transport_.form;
+  PetscOptionsBegin(comm, NULL, "Prescribed motion for the displacement transport (verification)",
+                    "holdfast");
+  PetscCall(PetscOptionsEList("-kinematics_motion", "Prescribed velocity field: shear or rotation", NULL,
+                              motions, 2, motions[motion], &motion, NULL));
+  PetscCall(PetscOptionsReal("-kinematics_rate", "Shear rate gamma_dot or angular velocity omega [1/s]", NULL,
+                             m->rate_, &m->rate_, NULL));
+  PetscCall(PetscOptionsRealArray("-kinematics_centre", "Shear line y0 / rotation centre x0,y0 [m]", NULL,
+                                  m->centre_, &nc, NULL));
+  PetscCall(PetscOptionsEList("-granular_displacement_form",
+                              "Displacement transport: conservative (3.33, thesis) or advective", NULL,
+                              kDisplacementFormNames, 2, kDisplacementFormNames[form], &form, NULL));
+  PetscOptionsEnd();
+  m->rotation_ = motion == 1;
+  m->transport_.form = (DisplacementForm)form;
+  *physics = std::move(m);
+  return 0;
+}
+
+void DisplacementKinematics::velocity(const double *x, double *v) const {
+  const double dx = x[0] - centre_[0], dy = x[1] - centre_[1];
+  v[0] = -rate_ * dy * (rotation_ ? 1.0 : -1.0);
+  v[1] = rotation_ ? rate_ * dx : 0.0;
+}
+
+void DisplacementKinematics::exact(const double *x, double t, double *u) const {
+  const double dx = x[0] - centre_[0], dy = x[1] - centre_[1];
+  if (!rotation_) {
+    u[0] = rate_ * t * dy;
+    u[1] = 0.0;
+    return;
+  }
+  const double c = std::cos(rate_ * t), s = std::sin(rate_ * t); // X - x0 = R(-omega t) (x - x0)
+  u[0] = dx - (c * dx + s * dy);
+  u[1] = dy - (-s * dx + c * dy);
+}
+
+void DisplacementKinematics::cellDerived(const CellGeom &, const double *, const double *Q,
+                                         double *out) const {
+  const EulerianStrain e(Q, 2);
+  out[0] = e.detF;
+  out[1] = e.b[0][0];
+  out[2] = e.b[0][1];
+  out[3] = e.b[1][1];
+}
+
+} // namespace holdfast

@@ -1,0 +1,42 @@
+#pragma once
+// The soil of the thesis' chapter 3 as a non-Newtonian fluid: a yield stress from the pressure
+// (DruckerPragerYield) over the plastic strain rate lambda_dot = sqrt(2 eps:eps) (3.19), regularised
+// (RegularisedViscosity). The viscosity depends on the cell's pressure and velocity gradient, so the
+// AD Jacobian carries d mu/dp (the momentum block couples to pressure beyond grad p) and d mu/d grad v.
+#include "holdfast/AD.hpp"
+#include "models/granular/DruckerPragerYield.hpp"
+#include "models/granular/RegularisedViscosity.hpp"
+#include <cmath>
+#include <petscsys.h>
+
+namespace holdfast {
+
+struct GranularRheology {
+  DruckerPragerYield yield;
+  RegularisedViscosity regularisation;
+  // added in quadrature to lambda_dot, so that d lambda_dot exists at rest [1/s]
+  double strainRateFloor = 1e-12;
+  // nonlinear iterations of a step whose Jacobian holds the viscosity fixed (Picard)
+  PetscInt picardIterations = 0;
+
+  // Reads the -granular_* options.
+  PetscErrorCode create(MPI_Comm comm);
+
+  // lambda_dot = sqrt(2 eps:eps), eps = (grad v + grad v^T)/2; gradV[i*dim + k] = d v_i/d x_k.
+  template <class S> S strainRate(const S *gradV, int dim) const {
+    S s = strainRateFloor * strainRateFloor;
+    for (int i = 0; i < dim; ++i)
+      for (int k = 0; k < dim; ++k) {
+        const S e = 0.5 * (gradV[i * dim + k] + gradV[k * dim + i]);
+        s += 2.0 * e * e;
+      }
+    using std::sqrt;
+    return sqrt(s);
+  }
+  // Apparent soil viscosity mu^S at gauge pressure p [Pa s].
+  template <class S> S viscosity(const S &p, const S *gradV, int dim) const {
+    return regularisation.viscosity(yield.yieldStress(p), strainRate(gradV, dim));
+  }
+};
+
+} // namespace holdfast

@@ -1,0 +1,75 @@
+// The displacement -> left Cauchy-Green chain alone (ch. 5 digest section 5.2, issue 5 criterion 5), under
+// prescribed motions with exact solutions (-holdfast_physics kinematics):
+//  (a) simple shear v = (gamma_dot (y - y0), 0): b = [[1 + g^2, g], [g, 1]] to 1e-6;
+//  (b) a quarter rigid rotation: det F = 1 within 1e-2 at 64^2, the error falling under refinement. The
+//      measure is over the material that stays at least 0.1 m from the boundary during the turn (radius
+//      < 0.4 about the centre: a rotation keeps the radius), because the outflow boundary's donor values
+//      are first order and their error travels inward along the characteristics.
+#include "../support/Scene.hpp"
+#include <gtest/gtest.h>
+#include <cmath>
+#include <string>
+#include <vector>
+
+using namespace holdfast;
+
+namespace {
+
+struct Snapshot {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> rows;
+  size_t col(const std::string &n) const { return std::find(names.begin(), names.end(), n) - names.begin(); }
+};
+
+Snapshot Final(const std::string &out) {
+  Snapshot s;
+  s.rows = test::ReadTable(out + "/cells.0001.csv", &s.names, 1);
+  return s;
+}
+
+} // namespace
+
+TEST(Displacement, SimpleShearGivesTheExactCauchyGreenTensor) {
+  const std::string out = "out/test_displacement_shear";
+  test::Scene(
+      "-holdfast_physics kinematics -kinematics_motion shear -kinematics_rate 1 -dm_plex_box_faces 16,16 "
+      "-holdfast_dt 0.05 -holdfast_time_end 0.5 -holdfast_output_interval 0.5 -pc_type lu -snes_rtol 1e-12 "
+      "-holdfast_output " +
+      out);
+  const Snapshot s = Final(out);
+  const double g = 0.5; // gamma_dot t
+  double err = 0;
+  for (const auto &r : s.rows) {
+    err = std::max(err, std::fabs(r[s.col("b_xx")] - (1 + g * g)));
+    err = std::max(err, std::fabs(r[s.col("b_xy")] - g));
+    err = std::max(err, std::fabs(r[s.col("b_yy")] - 1));
+    err = std::max(err, std::fabs(r[s.col("det_F")] - 1));
+  }
+  PetscPrintf(PETSC_COMM_WORLD, "simple shear, gamma = 0.5: max |b - b_exact|, |det F - 1| = %.2e\n", err);
+  EXPECT_LT(err, 1e-6);
+}
+
+TEST(Displacement, QuarterRotationKeepsDetF) {
+  double previous = 1e300;
+  for (int n : {16, 32, 64}) {
+    const std::string out = "out/test_displacement_rotation";
+    char opts[512];
+    std::snprintf(
+        opts, sizeof opts,
+        "-holdfast_physics kinematics -kinematics_motion rotation -kinematics_rate 1.5707963267948966 "
+        "-dm_plex_box_faces %d,%d -holdfast_dt %.17g -holdfast_time_end 1 -holdfast_output_interval 1 "
+        "-ts_type bdf -ts_bdf_order 2 -pc_type lu -snes_rtol 1e-12 -snes_atol 1e-14 -holdfast_output %s",
+        n, n, 0.25 / n, out.c_str());
+    test::Scene(opts);
+    const Snapshot s = Final(out);
+    double err = 0;
+    for (const auto &r : s.rows)
+      if (std::hypot(r[s.col("x")] - 0.5, r[s.col("y")] - 0.5) < 0.4)
+        err = std::max(err, std::fabs(r[s.col("det_F")] - 1));
+    PetscPrintf(PETSC_COMM_WORLD, "quarter rotation %d^2 (QUICK, BDF2, dt = h/4): max |det F - 1| = %.3e\n",
+                n, err);
+    EXPECT_LT(err, previous) << n;
+    previous = err;
+  }
+  EXPECT_LT(previous, 1e-2);
+}

@@ -1,0 +1,100 @@
+// Rigid-perfectly-plastic soil in air (thesis ch. 3), criteria of the ch. 3 digest section 5 / issue 5:
+//  3. the realistic-scale dam (4 x 2 m, rho = 1850 kg/m^3, phi = 25 degrees, m_c = 1e5 s) WITHOUT the
+//     thesis' density ramp: every one of the first 100 steps of dt = 1e-4 s converges, the base gauge
+//     pressure starts at rho g h = 36297 Pa +- 0.5 %, the soil area stays 8 m^2 +- 0.5 %;
+//  2. (start of) the Bui et al. collapse at 10x the thesis' step: soil area conserved to 0.5 %, the soil
+//     fraction bounded in [0, 1] to 1e-6.
+// On coarse meshes (the thesis' L/300 runs are benchmarks, not tests).
+#include "../support/Scene.hpp"
+#include <gtest/gtest.h>
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+using namespace holdfast;
+
+namespace {
+
+// Largest value of a series column over all rows.
+double SeriesMax(const std::string &dir, const std::string &column) {
+  std::vector<std::string> names;
+  const auto rows = test::ReadTable(dir + "/series.csv", &names);
+  const size_t col = std::find(names.begin(), names.end(), column) - names.begin();
+  double m = -1e300;
+  for (const auto &r : rows) m = std::max(m, r.at(col));
+  return m;
+}
+
+} // namespace
+
+TEST(Granular, RealisticScaleWithoutDensityRamp) {
+  const std::string out = "out/test_granular_4m";
+  auto sim = test::Scene("-options_file " HOLDFAST_SOURCE_DIR "/cases/granular-dam-4m/scene.opts "
+                         "-dm_plex_box_faces 60,20 -holdfast_time_end 0.01 -holdfast_output " +
+                             out,
+                         false);
+  // Base gauge pressure at the left wall: the bottom cell's, extrapolated hydrostatically to the floor.
+  const double rho = 1850, g = 9.81, dy = 0.2;
+  auto basePressure = [&] {
+    double local = 0, base;
+    Mesh &mesh = sim->mesh();
+    const PetscScalar *u;
+    VecGetArrayRead(sim->solution(), &u);
+    for (PetscInt c = 0; c < mesh.numCells; ++c) {
+      const PetscInt o = sim->assembler().ownedIndex(c);
+      if (o >= 0 && mesh.cells[c].x[0] < 0.2 && mesh.cells[c].x[1] < dy) local = u[o + 2] + rho * g * dy / 2;
+    }
+    VecRestoreArrayRead(sim->solution(), &u);
+    MPI_Allreduce(&local, &base, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
+    return base;
+  };
+  const double base0 = basePressure();
+  ASSERT_EQ(sim->run(), 0);
+  const double base = basePressure();
+  const double steps = test::SeriesValue(out, "step"), rejected = test::SeriesValue(out, "rejected_steps");
+  const double newtonMax = SeriesMax(out, "newton_its");
+  const double area = test::SeriesValue(out, "soil_volume_m3");
+  PetscPrintf(
+      PETSC_COMM_WORLD,
+      "4 x 2 m dam, no density ramp: %g steps, %g rejected, at most %g Newton iterations per step; base "
+      "gauge pressure at the wall %.1f Pa initially (rho g h = 36297 Pa), %.1f Pa at 0.01 s; soil area "
+      "%.6f m^2\n",
+      steps, rejected, newtonMax, base0, base, area);
+  EXPECT_EQ(steps, 100);
+  EXPECT_EQ(rejected, 0);
+  EXPECT_LE(newtonMax, 40); // the first step from rest takes 31, the others 3-4
+  EXPECT_LT(std::fabs(base0 - 36297) / 36297, 5e-3);
+  // Once solved, part of the weight hangs on the no-slip wall (a stiff regularised soil carries shear):
+  // the base pressure at the wall drops, but stays of the hydrostatic order.
+  EXPECT_GT(base, 0.7 * 36297);
+  EXPECT_LT(base, 36297);
+  EXPECT_LT(std::fabs(area - 8) / 8, 5e-3);
+}
+
+TEST(Granular, BuiCollapseAtTenTimesTheThesisStep) {
+  const std::string out = "out/test_granular_bui";
+  test::Scene("-options_file " HOLDFAST_SOURCE_DIR "/cases/granular-collapse/scene.opts "
+              "-dm_plex_box_faces 30,10 -holdfast_dt 1e-3 -holdfast_time_end 0.1 -holdfast_output " +
+              out);
+  const double area0 = test::SeriesValue(out, "soil_volume_m3", 0),
+               area = test::SeriesValue(out, "soil_volume_m3");
+  std::vector<std::string> names;
+  const auto rows = test::ReadTable(out + "/series.csv", &names);
+  const size_t iMin = std::find(names.begin(), names.end(), "min_soil") - names.begin();
+  const size_t iMax = std::find(names.begin(), names.end(), "max_soil") - names.begin();
+  double lo = 1e300, hi = -1e300;
+  for (const auto &r : rows) {
+    lo = std::min(lo, r.at(iMin));
+    hi = std::max(hi, r.at(iMax));
+  }
+  const double front = test::SeriesValue(out, "front_m");
+  PetscPrintf(
+      PETSC_COMM_WORLD,
+      "Bui collapse to 0.1 s at dt 1e-3 s: soil area %.6f -> %.6f m^2, soil fraction in [%.2e, 1 + %.2e], "
+      "front at %.3f m\n",
+      area0, area, lo, hi - 1, front);
+  EXPECT_LT(std::fabs(area - area0) / area0, 5e-3);
+  EXPECT_GT(lo, -1e-6);
+  EXPECT_LT(hi, 1 + 1e-6);
+  EXPECT_GT(front, 0.2); // the column has started to spread
+}
