@@ -70,9 +70,9 @@ public:
   virtual std::vector<Monitor> monitors() const { return {}; }
   virtual void cellMonitors(const CellGeom &, const double *, double *) const {}
   // Derived cell quantities written with each snapshot (e.g. strains), computed from a cell's state and
-  // its reconstructed gradients Q; names are CSV columns.
+  // its reconstructed gradients Q at a time; names are CSV columns.
   virtual std::vector<std::string> derivedFields() const { return {}; }
-  virtual void cellDerived(const CellGeom &, const double *, const double *, double *) const {}
+  virtual void cellDerived(const CellGeom &, const double *, const double *, double, double *) const {}
 
   HOLDFAST_PHYSICS_KERNELS(double, = 0)
   HOLDFAST_PHYSICS_KERNELS(ADReal, = 0)

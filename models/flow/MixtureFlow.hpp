@@ -18,6 +18,8 @@
 #include "models/flow/MixtureProperties.hpp"
 #include "models/flow/RhieChowFlux.hpp"
 #include "models/flow/UpwindWeight.hpp"
+#include "models/granular/DisplacementTransport.hpp"
+#include "models/granular/EllipticSolidVelocity.hpp"
 #include "models/granular/GranularRheology.hpp"
 #include "models/porous/PorousMedium.hpp"
 #include "models/vof/HricFaceValue.hpp"
@@ -53,6 +55,9 @@ public:
     return {{ic_, 0.0, 1.0}};
   }
   std::vector<Monitor> monitors() const override;
+  std::vector<std::string> derivedFields() const override;
+  void cellDerived(const CellGeom &cell, const double *U, const double *Q, double time,
+                   double *out) const override;
   double cellCourant(const CellGeom &cell, const double *U, double dt) const override;
   void cellMonitors(const CellGeom &cell, const double *U, double *values) const override;
 
@@ -82,10 +87,10 @@ private:
     if (!granular_) return mix_.mu(water(U));
     const int dd = dim_ * dim_;
     if (ctx.nonlinearIteration < 0 || ctx.nonlinearIteration >= granularRheology_.picardIterations)
-      return mix_.mu(water(U), granularRheology_.viscosity(U[ip_], Q, dim_));
+      return mix_.mu(water(U), granularRheology_.viscosity(U[ip_], Q, dim_, ctx.time));
     double grad[9];
     for (int k = 0; k < dd; ++k) grad[k] = value(Q[k]);
-    return mix_.mu(water(U), S(granularRheology_.viscosity(value(U[ip_]), grad, dim_)));
+    return mix_.mu(water(U), S(granularRheology_.viscosity(value(U[ip_]), grad, dim_, ctx.time)));
   }
   double gravityDot(const double *d) const {
     double s = 0;
@@ -108,6 +113,10 @@ private:
   bool granular_ = false; // the heavy phase is a rigid-perfectly-plastic soil
   GranularRheology granularRheology_;
   std::string phase_ = "water"; // name of the heavy phase's field and monitors
+  int iu_ = -1;                 // first displacement component (-granular_displacement), or -1
+  int ivs_ = -1;                // first component of the elliptic solid velocity, or -1 (v^S = c_S v)
+  DisplacementTransport displacement_;
+  EllipticSolidVelocity elliptic_;
   ManufacturedSolution mms_;
   double gravity_[3] = {0, 0, 0};
   bool pinPressure_ = false;

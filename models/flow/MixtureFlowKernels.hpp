@@ -49,6 +49,11 @@ void MixtureFlow::boundaryState(const FaceGeom &f, const CellGeom &c, const S *U
     UB[ip_] = S(bc.pressure);
   else
     UB[ip_] = UP[ip_] + mix_.rho(water(UP)) * gravityDot(f.d);
+  // Displacement: zero on walls (thesis 5.2.2), zero gradient elsewhere.
+  if (iu_ >= 0 && bc.kind == BoundaryKind::Wall)
+    for (int k = 0; k < dim_; ++k) UB[iu_ + k] = 0.0;
+  if (ivs_ >= 0 && bc.kind == BoundaryKind::Wall) // the solid velocity too
+    for (int k = 0; k < dim_; ++k) UB[ivs_ + k] = 0.0;
   // Water fraction: prescribed where fluid enters, zero gradient elsewhere.
   if (ic_ >= 0) {
     if (bc.kind == BoundaryKind::Inlet ||
@@ -125,6 +130,18 @@ void MixtureFlow::interiorFluxT(const FaceGeom &f, const CellGeom &cl, const Cel
                                      S(absF * (ctx.timeStep / cr.volume)));
     F[ic_] = porous_.fractionFluxScale(nf) * cf * Fv;
     rhoConv = mix_.rho(cf);
+    // displacement carried by the soil velocity c_S v (3.34), whose face flux is the soil volume flux,
+    // or by the elliptic solid velocity (5.3)
+    if (ivs_ >= 0) elliptic_.faceFlux(f.area, dist, &UL[ivs_], &UR[ivs_], dim, &F[ivs_]);
+    if (iu_ >= 0) {
+      S FS = cf * Fv;
+      if (ivs_ >= 0) {
+        FS = 0.0;
+        for (int k = 0; k < dim; ++k) FS += ((1.0 - lam) * UL[ivs_ + k] + lam * UR[ivs_ + k]) * n[k] * f.area;
+      }
+      const S wS = ivs_ >= 0 ? upwind_.left(FS, f.area) : wL;
+      displacement_.faceFlux(FS, &UL[iu_], &UR[iu_], &QL[iu_ * dim], &QR[iu_ * dim], f, wS, dim, &F[iu_]);
+    }
   }
   const S mdot = faceScale.convection * rhoConv * Fv;
   // Momentum: convection and viscous stress mu (grad u + grad u^T).n with non-orthogonal correction.
@@ -181,6 +198,18 @@ void MixtureFlow::boundaryFluxT(const FaceGeom &f, const CellGeom &c, const S *U
     const S cf = outflow ? cP : UB[ic_];
     F[ic_] = porous_.fractionFluxScale(m.porosity) * cf * Fv;
     rhoConv = mix_.rho(cf);
+    if (ivs_ >= 0)
+      for (int k = 0; k < dim; ++k)
+        F[ivs_ + k] = -elliptic_.aw * f.area * (UB[ivs_ + k] - UP[ivs_ + k]) / dperp;
+    if (iu_ >= 0) {
+      S FS = cf * Fv;
+      if (ivs_ >= 0) {
+        FS = 0.0;
+        for (int k = 0; k < dim; ++k) FS += UB[ivs_ + k] * n[k] * f.area;
+      }
+      const bool out = value(FS) >= 0;
+      for (int k = 0; k < dim; ++k) F[iu_ + k] = FS * (out ? UP[iu_ + k] : UB[iu_ + k]);
+    }
   }
   // Viscous stress: normal derivative from the face value, transposed part from the cell gradient.
   const S mu = mms_.active ? S(mms_.viscosityAt(f.x)) : cellViscosity(c, UP, QP, ctx);
@@ -211,6 +240,15 @@ void MixtureFlow::cellResidualT(const CellGeom &c, const S *U, const S *Udot, co
                        rho * kappa * U[i] - source[i]);
   R[ip_] = 0.0;
   if (ic_ >= 0) R[ic_] = c.volume * porous_.fractionStorage(m.porosity) * Udot[ic_];
+  if (ivs_ >= 0) elliptic_.cellResidual(c.volume, cw, U, &U[ivs_], dim_, &R[ivs_]);
+  if (iu_ >= 0) { // du/dt = v^S: c_S v (div v^S = c_S div v + v.grad c_S) or the elliptic one
+    S vS[3], divVS = 0.0;
+    for (int i = 0; i < dim_; ++i) {
+      vS[i] = ivs_ >= 0 ? U[ivs_ + i] : S(cw * U[i]);
+      divVS += ivs_ >= 0 ? Q[(ivs_ + i) * dim_ + i] : S(cw * Q[i * dim_ + i] + U[i] * Q[ic_ * dim_ + i]);
+    }
+    displacement_.cellResidual(c.volume, &U[iu_], &Udot[iu_], vS, divVS, dim_, &R[iu_]);
+  }
 }
 
 template <class S>

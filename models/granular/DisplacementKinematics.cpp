@@ -49,7 +49,7 @@ void DisplacementKinematics::exact(const double *x, double t, double *u) const {
   u[1] = dy - (-s * dx + c * dy);
 }
 
-void DisplacementKinematics::cellDerived(const CellGeom &, const double *, const double *Q,
+void DisplacementKinematics::cellDerived(const CellGeom &, const double *, const double *Q, double,
                                          double *out) const {
   const EulerianStrain e(Q, 2);
   out[0] = e.detF;

@@ -29,7 +29,8 @@ public:
     return true;
   }
   std::vector<std::string> derivedFields() const override { return {"det_F", "b_xx", "b_xy", "b_yy"}; }
-  void cellDerived(const CellGeom &, const double *U, const double *Q, double *out) const override;
+  void cellDerived(const CellGeom &, const double *U, const double *Q, double time,
+                   double *out) const override;
 
   template <class S> void faceDifferencesT(const FaceGeom &, const S *UL, const S *UR, S *delta) const {
     for (int k = 0; k < 2; ++k) delta[k] = UR[k] - UL[k];
@@ -43,9 +44,9 @@ public:
   }
   template <class S>
   void interiorFluxT(const FaceGeom &f, const CellGeom &, const CellGeom &, const S *UL, const S *UR,
-                     const S *, const S *, const StepContext &, S *F) const {
+                     const S *QL, const S *QR, const StepContext &, S *F) const {
     const double FS = normalFlux(f);
-    transport_.faceFlux(S(FS), UL, UR, S(FS > 0 ? 1.0 : 0.0), 2, F);
+    transport_.faceFlux(S(FS), UL, UR, QL, QR, f, S(FS > 0 ? 1.0 : 0.0), 2, F);
   }
   template <class S>
   void boundaryFluxT(const FaceGeom &f, const CellGeom &, const S *UP, const S *, const StepContext &ctx,
@@ -53,7 +54,7 @@ public:
     const double FS = normalFlux(f);
     double ub[2];
     exact(f.x, ctx.time, ub);
-    for (int i = 0; i < 2; ++i) F[i] = FS * (FS > 0 ? UP[i] : S(ub[i])); // donor value at the boundary
+    for (int i = 0; i < 2; ++i) F[i] = FS * (FS > 0 ? UP[i] : S(ub[i])); // the donor value
   }
   template <class S>
   void cellResidualT(const CellGeom &c, const S *U, const S *Udot, const S *, const StepContext &,

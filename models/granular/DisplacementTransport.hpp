@@ -3,8 +3,9 @@
 //   conservative (the thesis):  du/dt + div(v^S u) = v^S;
 //   advective (kinematically exact, D X/Dt = 0): du/dt + v^S.grad u = v^S, written as the conservative
 //      form minus u div(v^S), which differs where v^S = c_S v is not solenoidal (at the soil surface).
-// Face values: the convection scheme's (default QUICK, thesis 5.3) from the donor cell, weighted with the
-// flow's donor weights; gradQ holds the cells' displacement gradients (d u_i/d x_k at i*dim + k).
+// Face values: a convection scheme's, weighted with the flow's donor weights; gradL/gradR hold the cells'
+// displacement gradients (d u_i/d x_k at i*dim + k). Upwind by default: on the quarter rotation it keeps
+// det F closer to 1 than QUICK (the thesis' choice in 5.3), 1.3e-3 against 3.6e-3 at 64^2.
 #include "holdfast/AD.hpp"
 #include "holdfast/Geometry.hpp"
 #include "models/flow/ConvectionScheme.hpp"
@@ -16,10 +17,22 @@ inline const char *const kDisplacementFormNames[] = {"conservative", "advective"
 
 struct DisplacementTransport {
   DisplacementForm form = DisplacementForm::Conservative;
+  ConvectionScheme scheme{ConvectionKind::Upwind};
 
-  // Face flux of u_i: the transport volume flux FS = v^S.n A times the donor value (weights wL, 1 - wL).
-  template <class S> void faceFlux(const S &FS, const S *uL, const S *uR, const S &wL, int dim, S *F) const {
-    for (int i = 0; i < dim; ++i) F[i] = FS * (wL * uL[i] + (1.0 - wL) * uR[i]);
+  // Face flux of u_i: the transport volume flux FS = v^S.n A times the face value (donor weights wL, 1 - wL).
+  template <class S>
+  void faceFlux(const S &FS, const S *uL, const S *uR, const S *gradL, const S *gradR, const FaceGeom &f,
+                const S &wL, int dim, S *F) const {
+    const bool needL = value(wL) > 1e-15, needR = value(wL) < 1 - 1e-15;
+    for (int i = 0; i < dim; ++i) {
+      S ui = 0.0;
+      if (needL)
+        ui += wL * scheme.faceValue(uL[i], uR[i], &gradL[i * dim], &gradR[i * dim], f.d, dim, f.lambda, true);
+      if (needR)
+        ui += (1.0 - wL) *
+              scheme.faceValue(uL[i], uR[i], &gradL[i * dim], &gradR[i * dim], f.d, dim, f.lambda, false);
+      F[i] = FS * ui;
+    }
   }
   // Cell residual V (du/dt - v^S [+ u div v^S]).
   template <class S>

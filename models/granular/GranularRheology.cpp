@@ -34,7 +34,17 @@ PetscErrorCode GranularRheology::create(MPI_Comm comm) {
                       "Nonlinear iterations per step that linearise with the viscosity held fixed (Picard) "
                       "before Newton takes over [-]",
                       NULL, picardIterations, &picardIterations, NULL));
+  PetscCall(PetscOptionsReal("-granular_mc_initial", "m_c at t = 0 of the continuation in m_c [s]", NULL,
+                             mcInitial, &mcInitial, NULL));
+  PetscCall(
+      PetscOptionsReal("-granular_mc_ramp_time",
+                       "Continuation: m_c grows geometrically from -granular_mc_initial to -granular_mc over "
+                       "this time, 0 for none [s]",
+                       NULL, mcRampTime, &mcRampTime, NULL));
   PetscOptionsEnd();
+  PetscCheck(mcRampTime <= 0 || (mcInitial > 0 && mcInitial <= regularisation.mc), comm,
+             PETSC_ERR_ARG_OUTOFRANGE,
+             "-granular_mc_ramp_time needs 0 < -granular_mc_initial <= -granular_mc");
   yield.criterion = (YieldCriterion)criterion;
   regularisation.form = (Regularisation)form;
   PetscCheck(yield.frictionAngle >= 0 && yield.frictionAngle < 90, comm, PETSC_ERR_ARG_OUTOFRANGE,

@@ -6,6 +6,7 @@
 #include "holdfast/AD.hpp"
 #include "models/granular/DruckerPragerYield.hpp"
 #include "models/granular/RegularisedViscosity.hpp"
+#include <algorithm>
 #include <cmath>
 #include <petscsys.h>
 
@@ -18,6 +19,14 @@ struct GranularRheology {
   double strainRateFloor = 1e-12;
   // nonlinear iterations of a step whose Jacobian holds the viscosity fixed (Picard)
   PetscInt picardIterations = 0;
+  // continuation in m_c: from mcInitial, geometrically, to m_c over the first mcRampTime seconds
+  double mcInitial = 0, mcRampTime = 0; // [s], [s]
+
+  double mcAt(double time) const {
+    if (mcRampTime <= 0 || time >= mcRampTime) return regularisation.mc;
+    const double s = std::max(time, 0.0) / mcRampTime;
+    return std::exp((1 - s) * std::log(mcInitial) + s * std::log(regularisation.mc));
+  }
 
   // Reads the -granular_* options.
   PetscErrorCode create(MPI_Comm comm);
@@ -33,9 +42,9 @@ struct GranularRheology {
     using std::sqrt;
     return sqrt(s);
   }
-  // Apparent soil viscosity mu^S at gauge pressure p [Pa s].
-  template <class S> S viscosity(const S &p, const S *gradV, int dim) const {
-    return regularisation.viscosity(yield.yieldStress(p), strainRate(gradV, dim));
+  // Apparent soil viscosity mu^S at gauge pressure p and time t [Pa s].
+  template <class S> S viscosity(const S &p, const S *gradV, int dim, double time = 1e300) const {
+    return regularisation.viscosity(yield.yieldStress(p), strainRate(gradV, dim), mcAt(time));
   }
 };
 

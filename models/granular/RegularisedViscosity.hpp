@@ -22,12 +22,16 @@ struct RegularisedViscosity {
   double viscosityMax = 1e9;  // mu_max of the clipping form [Pa s]
 
   template <class S> S viscosity(const S &tauY, const S &lambdaDot) const {
+    return viscosity(tauY, lambdaDot, mc);
+  }
+  // ... with another m_c (a continuation)
+  template <class S> S viscosity(const S &tauY, const S &lambdaDot, double mcValue) const {
     if (form == Regularisation::Clipping) {
       if (value(lambdaDot) * viscosityMax <= value(tauY)) return S(viscosityMax);
       const S mu = tauY / lambdaDot;
       return value(mu) < viscosityMin ? S(viscosityMin) : mu;
     }
-    return viscosityMin + mc * tauY * relaxation(S(mc * lambdaDot));
+    return viscosityMin + mcValue * tauY * relaxation(S(mcValue * lambdaDot));
   }
 
 private:

@@ -29,7 +29,8 @@ PetscErrorCode WriteSnapshot(const Mesh &mesh, const Physics &physics, Assembler
     rows.push_back(mesh.cells[c].volume);
     for (int k = 0; k < nc; ++k) rows.push_back(u[o + k]);
     if (nd)
-      physics.cellDerived(mesh.cells[c], &ul[assembler.localIndex(c)], &Q[(size_t)c * qd], values.data());
+      physics.cellDerived(mesh.cells[c], &ul[assembler.localIndex(c)], &Q[(size_t)c * qd], time,
+                          values.data());
     for (int k = 0; k < nd; ++k) rows.push_back(values[k]);
   }
   PetscCall(VecRestoreArrayRead(Ul, &ul));

@@ -54,6 +54,10 @@ bad = [
     ("non-positive m_c", ["-holdfast_physics", "granular", "-granular_mc", "0"], r"granular_mc must be positive"),
     ("arctan shift out of range", ["-holdfast_physics", "granular", "-vof_interpolation_shift", "0.7"],
      r"shift must lie in \(-0.5, 0.5\)"),
+    ("non-positive a_w", ["-holdfast_physics", "granular", "-granular_elliptic_aw", "0"],
+     r"granular_elliptic_aw must be positive"),
+    ("m_c ramp without a start", ["-holdfast_physics", "granular", "-granular_mc_ramp_time", "0.01"],
+     r"needs 0 < -granular_mc_initial"),
     ("negative added mass", ["-porous_formulation", "f1", "-porous_zone0_box", "0,0.5,0,0.5",
                              "-porous_zone0_added_mass", "-1"], r"added_mass must be >= 0"),
 ]

@@ -41,8 +41,8 @@ TEST(DruckerPragerYield, SmoothClipAtZeroPressure) {
   y.frictionAngle = 25;
   y.clipWidth = 1;
   const double a = y.pressureCoefficient();
-  EXPECT_NEAR(y.yieldStress(1e4), a * 1e4, 1e-9);      // far above the clip: exact
-  EXPECT_NEAR(y.yieldStress(-1e4), 0.0, 1e-300);        // suction: no negative yield stress
+  EXPECT_NEAR(y.yieldStress(1e4), a * 1e4, 1e-9);        // far above the clip: exact
+  EXPECT_NEAR(y.yieldStress(-1e4), 0.0, 1e-300);         // suction: no negative yield stress
   EXPECT_NEAR(y.yieldStress(0.0), std::log(2.0), 1e-15); // w log 2 at the kink
   y.clipWidth = 0;
   EXPECT_EQ(y.yieldStress(-5.0), 0.0);

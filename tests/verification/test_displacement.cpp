@@ -66,7 +66,7 @@ TEST(Displacement, QuarterRotationKeepsDetF) {
     for (const auto &r : s.rows)
       if (std::hypot(r[s.col("x")] - 0.5, r[s.col("y")] - 0.5) < 0.4)
         err = std::max(err, std::fabs(r[s.col("det_F")] - 1));
-    PetscPrintf(PETSC_COMM_WORLD, "quarter rotation %d^2 (QUICK, BDF2, dt = h/4): max |det F - 1| = %.3e\n",
+    PetscPrintf(PETSC_COMM_WORLD, "quarter rotation %d^2 (upwind, BDF2, dt = h/4): max |det F - 1| = %.3e\n",
                 n, err);
     EXPECT_LT(err, previous) << n;
     previous = err;

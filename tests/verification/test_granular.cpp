@@ -98,3 +98,49 @@ TEST(Granular, BuiCollapseAtTenTimesTheThesisStep) {
   EXPECT_LT(hi, 1 + 1e-6);
   EXPECT_GT(front, 0.2); // the column has started to spread
 }
+
+TEST(Granular, ContinuationInMcRunsTenTimesTheThesisStep) {
+  // The same dam at dt = 1e-3 s from rest: m_c grows from 1e2 s to 1e5 s over the first 20 ms (20 steps of
+  // a 2.5 s run). Without it the first step is retried down to 7.5e-5 s.
+  const std::string out = "out/test_granular_4m_ramp";
+  test::Scene("-options_file " HOLDFAST_SOURCE_DIR "/cases/granular-dam-4m/scene.opts "
+              "-dm_plex_box_faces 60,20 -holdfast_dt 1e-3 -holdfast_time_end 0.05 -granular_mc_initial 1e2 "
+              "-granular_mc_ramp_time 0.02 -holdfast_output " +
+              out);
+  const double steps = test::SeriesValue(out, "step"), rejected = test::SeriesValue(out, "rejected_steps");
+  const double newtonMax = SeriesMax(out, "newton_its");
+  PetscPrintf(PETSC_COMM_WORLD,
+              "4 x 2 m dam at dt = 1e-3 s with m_c continuation: %g steps, %g rejected, at most %g Newton "
+              "iterations per step\n",
+              steps, rejected, newtonMax);
+  EXPECT_EQ(steps, 50);
+  EXPECT_EQ(rejected, 0);
+  EXPECT_LE(newtonMax, 15);
+}
+
+TEST(Granular, EllipticSolidVelocityRemovesTheSurfaceStrain) {
+  // Displacement carried by c_S v (3.34) against the elliptic solid velocity (5.3, a_w = (2 dx)^2): the
+  // largest strain norm in surface cells (0.1 < c < 0.9) of the Bui collapse at 0.1 s.
+  double surface[2];
+  const char *carriers[] = {"soil", "elliptic"};
+  for (int k = 0; k < 2; ++k) {
+    const std::string out = std::string("out/test_granular_strain_") + carriers[k];
+    test::Scene(
+        "-options_file " HOLDFAST_SOURCE_DIR "/cases/granular-collapse/scene.opts "
+        "-dm_plex_box_faces 30,10 -holdfast_dt 1e-3 -holdfast_time_end 0.1 -holdfast_output_interval 0.1 "
+        "-granular_mc_initial 1e2 -granular_mc_ramp_time 0.02 -granular_elliptic_aw 1.6e-3 "
+        "-granular_displacement_velocity " +
+        std::string(carriers[k]) + " -holdfast_output " + out);
+    std::vector<std::string> names;
+    const auto rows = test::ReadTable(out + "/cells.0001.csv", &names, 1);
+    const size_t ic = std::find(names.begin(), names.end(), "soil") - names.begin();
+    const size_t ie = std::find(names.begin(), names.end(), "strain_norm") - names.begin();
+    surface[k] = 0;
+    for (const auto &r : rows)
+      if (r.at(ic) > 0.1 && r.at(ic) < 0.9) surface[k] = std::max(surface[k], r.at(ie));
+  }
+  PetscPrintf(PETSC_COMM_WORLD,
+              "largest surface strain norm: carried by c_S v %.3f, by the elliptic v^S %.3f\n", surface[0],
+              surface[1]);
+  EXPECT_LT(surface[1], 0.5 * surface[0]);
+}

@@ -115,10 +115,13 @@ TEST(Jacobian, GranularSoil) {
   // arctan rule with harmonic face viscosities and Rhie-Chow coefficients. lambda_dot = |eps| has a kink
   // at eps = 0 that only the strain-rate floor smooths, and a nearly rigid cell's strain rate is far
   // below what a difference quotient's step changes it by; so the floor is raised here, to 1e-2 1/s with
-  // m_c = 1e-2 s (m_c lambda_dot ~ 1e-4: the series branch) and to 1 1/s with m_c = 1e2 s (the
-  // exponential branch). The closures' derivatives at rest are checked in unit_closures.
-  for (const char *regime : {"-granular_mc 1e-2 -granular_strain_rate_floor 1e-2",
-                             "-granular_mc 1e2 -granular_strain_rate_floor 1"}) {
+  // m_c = 1e-2 s (m_c lambda_dot ~ 1e-4: the series branch; the advective displacement carried by the
+  // elliptic solid velocity) and to 1 1/s with m_c = 1e2 s (the exponential branch, the conservative
+  // displacement carried by c_S v). The closures' derivatives at rest are
+  // checked in unit_closures.
+  for (const char *regime : {"-granular_mc 1e-2 -granular_strain_rate_floor 1e-2 -granular_displacement "
+                             "-granular_displacement_velocity elliptic -granular_displacement_form advective",
+                             "-granular_mc 1e2 -granular_strain_rate_floor 1 -granular_displacement"}) {
     auto sim =
         test::Scene("-holdfast_physics granular -dm_plex_box_faces 12,8 -dm_plex_box_upper 0.6,0.2 "
                     "-ic_soil_box 0,0.2,0,0.1 -ic_velocity 0.05,0.02 -vof_scheme upwind "

@@ -86,18 +86,18 @@ template <class F> double SumOverCells(Simulation &sim, F f) {
   return global;
 }
 
-// Pressure by cell centre (rank independent).
-std::map<std::pair<long, long>, double> PressureByCentre(Simulation &sim) {
-  std::map<std::pair<long, long>, double> p;
+// Component k of the owned cells, by cell centre (so that ranks do not matter).
+std::map<std::pair<long, long>, double> ComponentByCentre(Simulation &sim, int k) {
+  std::map<std::pair<long, long>, double> v;
   Mesh &mesh = sim.mesh();
   const PetscScalar *u;
   VecGetArrayRead(sim.solution(), &u);
   for (PetscInt i = 0; i < mesh.numCells; ++i)
     if (sim.assembler().ownedIndex(i) >= 0)
-      p[{std::lround(mesh.cells[i].x[0] * 1e6), std::lround(mesh.cells[i].x[1] * 1e6)}] =
-          u[sim.assembler().ownedIndex(i) + 2];
+      v[{std::lround(mesh.cells[i].x[0] * 1e6), std::lround(mesh.cells[i].x[1] * 1e6)}] =
+          u[sim.assembler().ownedIndex(i) + k];
   VecRestoreArrayRead(sim.solution(), &u);
-  return p;
+  return v;
 }
 
 } // namespace
@@ -168,18 +168,7 @@ TEST(Porous, ZeroResistanceEquivalence) {
       "-holdfast_physics free-surface -dm_plex_box_faces 20,12 -dm_plex_box_upper 0.285,0.171 "
       "-ic_water_box 0,0.057,0,0.114 -holdfast_dt 1e-3 -holdfast_time_end 0.4 -snes_rtol 1e-10 -snes_atol "
       "1e-10 ";
-  auto fraction = [](Simulation &sim) {
-    std::map<std::pair<long, long>, double> c; // by cell centre, so that ranks do not matter
-    Mesh &mesh = sim.mesh();
-    const PetscScalar *u;
-    VecGetArrayRead(sim.solution(), &u);
-    for (PetscInt i = 0; i < mesh.numCells; ++i)
-      if (sim.assembler().ownedIndex(i) >= 0)
-        c[{std::lround(mesh.cells[i].x[0] * 1e6), std::lround(mesh.cells[i].x[1] * 1e6)}] =
-            u[sim.assembler().ownedIndex(i) + 3];
-    VecRestoreArrayRead(sim.solution(), &u);
-    return c;
-  };
+  auto fraction = [](Simulation &sim) { return ComponentByCentre(sim, 3); };
   auto clear = test::Scene(column + "-holdfast_output out/test_porous_clear");
   const auto c0 = fraction(*clear);
   for (const char *form : kFormulations) {
@@ -216,7 +205,7 @@ TEST(Porous, RegionZoneEqualsBoxZone) {
   auto box = test::Scene(common + "-holdfast_output out/test_porous_box -porous_zone0_box 0.6,1.4,0,0.1");
   auto region = test::Scene(common + "-holdfast_output out/test_porous_region -dm_plex_filename " + msh +
                             " -porous_zone0_region rock");
-  const auto pb = PressureByCentre(*box), pr = PressureByCentre(*region);
+  const auto pb = ComponentByCentre(*box, 2), pr = ComponentByCentre(*region, 2);
   double local = 0, scale = 0, diff, pmax;
   for (const auto &[key, value] : pb) {
     local = std::max(local, std::fabs(value - pr.at(key)));
