@@ -12,7 +12,9 @@ struct FaceViscosity {
   FaceViscosityKind kind = FaceViscosityKind::Arithmetic;
 
   template <class S> S average(const S &muL, const S &muR, double lambda) const {
-    if (kind == FaceViscosityKind::Arithmetic) return (1.0 - lambda) * muL + lambda * muR;
+    // (a state outside 0 <= c <= 1, which no Newton iterate has, could make a viscosity non-positive)
+    if (kind == FaceViscosityKind::Arithmetic || value(muL) <= 0 || value(muR) <= 0)
+      return (1.0 - lambda) * muL + lambda * muR;
     return 1.0 / ((1.0 - lambda) / muL + lambda / muR);
   }
 };

@@ -191,6 +191,7 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
   {
     const double nu = freeSurface ? mix.viscosityHeavy / mix.densityHeavy : mix.viscosity / mix.density;
     PetscCall(m->porous_.create(comm, dim, nu, 9.81, regions));
+    PetscCall(m->porous_.checkRegions(comm, mesh.cells, regions));
     PetscCheck(!m->porous_.active() || !mms, comm, PETSC_ERR_ARG_INCOMP,
                "-mms verifies clear fluid; use -porous_formulation none");
   }

@@ -52,8 +52,13 @@ void MixtureFlow::boundaryState(const FaceGeom &f, const CellGeom &c, const S *U
   // Displacement: zero on walls (thesis 5.2.2), zero gradient elsewhere.
   if (iu_ >= 0 && bc.kind == BoundaryKind::Wall)
     for (int k = 0; k < dim_; ++k) UB[iu_ + k] = 0.0;
-  if (ivs_ >= 0 && bc.kind == BoundaryKind::Wall) // the solid velocity too
+  if (ivs_ >= 0 && bc.kind == BoundaryKind::Wall) // the solid velocity too; tangential on slip faces
     for (int k = 0; k < dim_; ++k) UB[ivs_ + k] = 0.0;
+  if (ivs_ >= 0 && (bc.kind == BoundaryKind::Slip || bc.kind == BoundaryKind::Symmetry)) {
+    S vn = 0.0;
+    for (int k = 0; k < dim_; ++k) vn += UP[ivs_ + k] * f.n[k];
+    for (int k = 0; k < dim_; ++k) UB[ivs_ + k] = UP[ivs_ + k] - vn * f.n[k];
+  }
   // Water fraction: prescribed where fluid enters, zero gradient elsewhere.
   if (ic_ >= 0) {
     if (bc.kind == BoundaryKind::Inlet ||
@@ -231,13 +236,13 @@ void MixtureFlow::cellResidualT(const CellGeom &c, const S *U, const S *Udot, co
   if (mms_.active) mms_.momentumSource(c.x, ctx.time, dim_, source);
   PorousMaterial m;
   if (porous_.active()) m = porous_.at(c);
-  const double transient = porous_.cellScales(m).transient;
+  const double added = porous_.addedMassScale(m), transient = porous_.cellScales(m).transient - added;
   const S kappa = porous_.resistance(m, U, dim_);
-  // d(rho u)/dt = rho du/dt + u rho'(c) dc/dt; pressure and gravity through the balanced force;
-  // the porous resistance rho kappa u.
+  // d(rho u)/dt = rho du/dt + u rho'(c) dc/dt, the added mass on rho du/dt only; pressure and gravity
+  // through the balanced force; the porous resistance rho kappa u.
   for (int i = 0; i < dim_; ++i)
-    R[i] = c.volume * (transient * (rho * Udot[i] + U[i] * mix_.drhodc(cw) * cdot) + Q[nc * dim_ + i] +
-                       rho * kappa * U[i] - source[i]);
+    R[i] = c.volume * (transient * (rho * Udot[i] + U[i] * mix_.drhodc(cw) * cdot) + added * rho * Udot[i] +
+                       Q[nc * dim_ + i] + rho * kappa * U[i] - source[i]);
   R[ip_] = 0.0;
   if (ic_ >= 0) R[ic_] = c.volume * porous_.fractionStorage(m.porosity) * Udot[ic_];
   if (ivs_ >= 0) elliptic_.cellResidual(c.volume, cw, U, &U[ivs_], dim_, &R[ivs_]);

@@ -21,7 +21,7 @@ struct RhieChowFlux {
   bool harmonic = false;
 
   template <class S> S faceCoefficient(const S &DL, const S &DR, double lambda) const {
-    if (!harmonic) return (1.0 - lambda) * DL + lambda * DR;
+    if (!harmonic || value(DL) <= 0 || value(DR) <= 0) return (1.0 - lambda) * DL + lambda * DR;
     return 1.0 / ((1.0 - lambda) / DL + lambda / DR);
   }
 

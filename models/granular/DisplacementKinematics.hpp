@@ -2,7 +2,9 @@
 // Verification of the displacement chain alone (ch. 5 digest section 5.2): the displacement transported
 // by a prescribed motion with an exact solution, c_S = 1, and boundary values from that solution:
 //   shear:     v = (gamma_dot (y - y0), 0),  u = (gamma_dot t (y - y0), 0),  b = [[1 + g^2, g], [g, 1]];
-//   rotation:  v = omega (-(y - y0), x - x0), u = x - X with X the point rotated back by omega t.
+//   rotation:  v = omega (-(y - y0), x - x0), u = x - X with X the point rotated back by omega t;
+//   expansion: v = e (x - x0, y - y0) with div v = 2 e, u = (x - x0)(1 - exp(-e t)): only the advective
+//              form of the transport is exact for it.
 // Both displacements are linear in x, so the least-squares gradients are exact and what remains is the
 // time discretisation. Unknowns: the displacement (2D).
 #include "holdfast/Mesh.hpp"
@@ -62,7 +64,7 @@ public:
     double v[2];
     velocity(c.x, v);
     const S vS[2] = {S(v[0]), S(v[1])};
-    transport_.cellResidual(c.volume, U, Udot, vS, S(0.0), 2, R); // both motions are solenoidal
+    transport_.cellResidual(c.volume, U, Udot, vS, S(motion_ == Expansion ? 2 * rate_ : 0.0), 2, R);
   }
   template <class S> void pinResidualT(const CellGeom &, const S *, const StepContext &, S *) const {}
 
@@ -77,8 +79,8 @@ private:
 
   Layout layout_;
   DisplacementTransport transport_;
-  bool rotation_ = false;
-  double rate_ = 1;               // gamma_dot or omega [1/s]
+  enum Motion { Shear, Rotation, Expansion } motion_ = Shear;
+  double rate_ = 1;               // gamma_dot, omega or e [1/s]
   double centre_[2] = {0.5, 0.5}; // x0, y0 [m]
 };
 

@@ -34,13 +34,13 @@ struct DisplacementTransport {
       F[i] = FS * ui;
     }
   }
-  // Cell residual V (du/dt - v^S [+ u div v^S]).
+  // Cell residual V (du/dt - v^S [- u div v^S]); the face fluxes add div(v^S u).
   template <class S>
   void cellResidual(double volume, const S *u, const S *udot, const S *vS, const S &divVS, int dim,
                     S *R) const {
     for (int i = 0; i < dim; ++i) {
       R[i] = volume * (udot[i] - vS[i]);
-      if (form == DisplacementForm::Advective) R[i] += volume * u[i] * divVS;
+      if (form == DisplacementForm::Advective) R[i] -= volume * u[i] * divVS;
     }
   }
 };

@@ -3,8 +3,9 @@
 // reference line elements (3.28), G = F^-1, b = G G^T the left Cauchy-Green tensor. Two Almansi strains:
 //   the thesis' (3.23)  e = (I - G G^T)/2 = (I - b)/2, whose norm (3.35) draws its failure lines;
 //   the textbook one    e = (I - F^T F)/2 = (I - b^-1)/2.
-// They agree to first order only; both are written out. In 2D the out-of-plane direction is
-// unstrained (plane strain). det F = 1 for an incompressible motion.
+// To first order they are -sym(grad u) and +sym(grad u): their norms agree for small strains only; both
+// are written out. In 2D the out-of-plane direction is unstrained (plane strain). det F = 1 for an
+// incompressible motion; where F is singular (det F = 0, no reference map) both norms are -1.
 #include <cmath>
 
 namespace holdfast {
@@ -23,6 +24,11 @@ struct EulerianStrain {
     detF = F[0][0] * (F[1][1] * F[2][2] - F[1][2] * F[2][1]) -
            F[0][1] * (F[1][0] * F[2][2] - F[1][2] * F[2][0]) +
            F[0][2] * (F[1][0] * F[2][1] - F[1][1] * F[2][0]);
+    if (std::fabs(detF) < 1e-300) {
+      thesisNorm = -1;
+      textbookNorm = -1;
+      return;
+    }
     double G[3][3]; // cofactors over the determinant
     for (int i = 0; i < 3; ++i)
       for (int k = 0; k < 3; ++k) {

@@ -10,7 +10,8 @@ PetscErrorCode GranularRheology::create(MPI_Comm comm) {
   PetscCall(
       PetscOptionsReal("-granular_cohesion", "Cohesion C [Pa]", NULL, yield.cohesion, &yield.cohesion, NULL));
   PetscCall(PetscOptionsEList(
-      "-granular_yield", "Yield criterion: drucker-prager (3.13, thesis), larese (3.14), ulrich (3.15)", NULL,
+      "-granular_yield",
+      "Yield criterion: drucker-prager (3.7, 3.10, 3.11, thesis), larese (3.14), ulrich (3.15)", NULL,
       kYieldCriterionNames, 3, kYieldCriterionNames[criterion], &criterion, NULL));
   PetscCall(PetscOptionsReal("-granular_yield_clip_width",
                              "Width of the smooth clip of tau_y at zero (suction), 0 for a hard clip [Pa]",

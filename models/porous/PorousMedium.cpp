@@ -68,7 +68,7 @@ PetscErrorCode ReadZone(MPI_Comm comm, int k, int dim, double nu, double g,
     for (const std::string &r : regions) known += " " + r;
     PetscCheck(it != regions.end(), comm, PETSC_ERR_ARG_WRONG,
                "%sregion %s: the mesh has no region of that name (its regions:%s)", p.c_str(), region,
-               known.empty() ? " none; box meshes have none" : known.c_str());
+               known.c_str());
     zone->shape = PorousZone::Region;
     zone->region = (int)(it - regions.begin());
   } else if (hasBox) {
@@ -144,6 +144,21 @@ PetscErrorCode PorousMedium::create(MPI_Comm comm, int dim, double nu, double g,
   return 0;
 }
 
+PetscErrorCode PorousMedium::checkRegions(MPI_Comm comm, const std::vector<CellGeom> &cells,
+                                          const std::vector<std::string> &regions) const {
+  for (size_t k = 0; k < zones_.size(); ++k) {
+    if (zones_[k].shape != PorousZone::Region) continue;
+    long local = 0, total;
+    for (const CellGeom &c : cells) local += c.region == zones_[k].region;
+    PetscCallMPI(MPI_Allreduce(&local, &total, 1, MPI_LONG, MPI_SUM, comm));
+    PetscCheck(
+        total > 0, comm, PETSC_ERR_ARG_WRONG,
+        "Porous zone %d: region %s holds no cells (a boundary region, or a mesh without volume regions)",
+        (int)k, regions[zones_[k].region].c_str());
+  }
+  return 0;
+}
+
 PorousMaterial PorousMedium::at(const CellGeom &cell) const {
   PorousMaterial m;
   for (const PorousZone &z : zones_) {
@@ -165,8 +180,7 @@ PorousMaterial PorousMedium::at(const CellGeom &cell) const {
 
 MomentumScales PorousMedium::cellScales(const PorousMaterial &m) const {
   const double n = m.porosity;
-  // added mass rho C~/n dv^/dt, in the stored velocity (F2: v^ = n v^F)
-  const double added = formulation_ == PorousFormulation::FluidVelocity ? m.addedMass : m.addedMass / n;
+  const double added = addedMassScale(m); // rho C~/n dv^/dt in the stored velocity (F2: v^ = n v^F)
   if (formulation_ != PorousFormulation::DarcyVelocity) return {1.0 + added, 1.0, 1.0};
   return {1.0 / n + added, 1.0 / (n * n), 1.0 / n};
 }

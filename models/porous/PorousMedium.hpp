@@ -40,6 +40,9 @@ public:
   static constexpr int kMaxZones = 8;
 
   bool active() const { return formulation_ != PorousFormulation::None; }
+  // Error unless every zone given as a region holds cells (a boundary region, or a box mesh, holds none).
+  PetscErrorCode checkRegions(MPI_Comm comm, const std::vector<CellGeom> &cells,
+                              const std::vector<std::string> &regions) const;
 
   // Material of a cell: zones blended over the smoothing width, later zones on top of earlier ones.
   PorousMaterial at(const CellGeom &cell) const;
@@ -47,7 +50,11 @@ public:
   static double face(double nL, double nR, double lambda) { return (1 - lambda) * nL + lambda * nR; }
 
   MomentumScales cellScales(const PorousMaterial &m) const; // transient, and cell estimates of the others
-  MomentumScales faceScales(double nf) const;               // convection and diffusion at a face
+  // The added mass' part of the transient factor: it multiplies rho dv/dt only, not v d(rho)/dt.
+  double addedMassScale(const PorousMaterial &m) const {
+    return formulation_ == PorousFormulation::FluidVelocity ? m.addedMass : m.addedMass / m.porosity;
+  }
+  MomentumScales faceScales(double nf) const; // convection and diffusion at a face
   double continuityScale(double nf) const {
     return formulation_ == PorousFormulation::FluidVelocity ? nf : 1.0;
   }

@@ -49,6 +49,8 @@ bad = [
                                "-porous_zone0_law", "ergun", "-porous_zone0_alpha", "150"], r"D50 > 0"),
     ("porous region the mesh lacks", ["-porous_formulation", "f1", "-porous_zone0_region", "rock"],
      r"no region of that name"),
+    ("porous region without cells", ["-porous_formulation", "f1", "-porous_zone0_region", "left"],
+     r"region left holds no cells"),
     ("friction angle of 90 degrees", ["-holdfast_physics", "granular", "-granular_friction_angle", "90"],
      r"friction_angle must lie in \[0, 90\)"),
     ("non-positive m_c", ["-holdfast_physics", "granular", "-granular_mc", "0"], r"granular_mc must be positive"),

@@ -117,8 +117,8 @@ TEST(Jacobian, GranularSoil) {
   // below what a difference quotient's step changes it by; so the floor is raised here, to 1e-2 1/s with
   // m_c = 1e-2 s (m_c lambda_dot ~ 1e-4: the series branch; the advective displacement carried by the
   // elliptic solid velocity) and to 1 1/s with m_c = 1e2 s (the exponential branch, the conservative
-  // displacement carried by c_S v). The closures' derivatives at rest are
-  // checked in unit_closures.
+  // displacement carried by c_S v). unit_closures checks the closures' derivatives at lambda_dot ~ 1e-7 1/s
+  // and ~1 1/s.
   for (const char *regime : {"-granular_mc 1e-2 -granular_strain_rate_floor 1e-2 -granular_displacement "
                              "-granular_displacement_velocity elliptic -granular_displacement_form advective",
                              "-granular_mc 1e2 -granular_strain_rate_floor 1 -granular_displacement"}) {

@@ -41,18 +41,27 @@ std::string Velocity(double v) { // full precision: the criterion is 1e-6
   return s;
 }
 
-// Max over owned cells of f(cell, state), on every rank.
-template <class F> double MaxOverCells(Simulation &sim, F f) {
+// Max (op MPI_MAX) or sum (MPI_SUM) over owned cells of f(cell, state), on every rank.
+template <class F> double ReduceOverCells(Simulation &sim, F f, MPI_Op op) {
   Mesh &mesh = sim.mesh();
   Assembler &as = sim.assembler();
   const PetscScalar *u;
   VecGetArrayRead(sim.solution(), &u);
   double local = 0, global;
-  for (PetscInt c = 0; c < mesh.numCells; ++c)
-    if (as.ownedIndex(c) >= 0) local = std::max(local, f(mesh.cells[c], &u[as.ownedIndex(c)]));
+  for (PetscInt c = 0; c < mesh.numCells; ++c) {
+    if (as.ownedIndex(c) < 0) continue;
+    const double v = f(mesh.cells[c], &u[as.ownedIndex(c)]);
+    local = op == MPI_MAX ? std::max(local, v) : local + v;
+  }
   VecRestoreArrayRead(sim.solution(), &u);
-  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, op, PETSC_COMM_WORLD);
   return global;
+}
+template <class F> double MaxOverCells(Simulation &sim, F f) {
+  return ReduceOverCells(sim, f, MPI_MAX);
+}
+template <class F> double SumOverCells(Simulation &sim, F f) {
+  return ReduceOverCells(sim, f, MPI_SUM);
 }
 
 // Least-squares slope of the pressure (component 2) along x over all owned cells.
@@ -70,20 +79,6 @@ double PressureSlope(Simulation &sim) {
   VecRestoreArrayRead(sim.solution(), &u);
   MPI_Allreduce(s, g, 5, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
   return (g[0] * g[4] - g[1] * g[2]) / (g[0] * g[3] - g[1] * g[1]);
-}
-
-// Integral over owned cells of f(cell, state), on every rank.
-template <class F> double SumOverCells(Simulation &sim, F f) {
-  Mesh &mesh = sim.mesh();
-  Assembler &as = sim.assembler();
-  const PetscScalar *u;
-  VecGetArrayRead(sim.solution(), &u);
-  double local = 0, global;
-  for (PetscInt c = 0; c < mesh.numCells; ++c)
-    if (as.ownedIndex(c) >= 0) local += f(mesh.cells[c], &u[as.ownedIndex(c)]);
-  VecRestoreArrayRead(sim.solution(), &u);
-  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
-  return global;
 }
 
 // Component k of the owned cells, by cell centre (so that ranks do not matter).
