@@ -203,17 +203,14 @@ void MixtureFlow::boundaryFluxT(const FaceGeom &f, const CellGeom &c, const S *U
     const S cf = outflow ? cP : UB[ic_];
     F[ic_] = porous_.fractionFluxScale(m.porosity) * cf * Fv;
     rhoConv = mix_.rho(cf);
-    if (ivs_ >= 0)
-      for (int k = 0; k < dim; ++k)
-        F[ivs_ + k] = -elliptic_.aw * f.area * (UB[ivs_ + k] - UP[ivs_ + k]) / dperp;
+    if (ivs_ >= 0) elliptic_.faceFlux(f.area, dperp, &UP[ivs_], &UB[ivs_], dim, &F[ivs_]);
     if (iu_ >= 0) {
       S FS = cf * Fv;
       if (ivs_ >= 0) {
         FS = 0.0;
         for (int k = 0; k < dim; ++k) FS += UB[ivs_ + k] * n[k] * f.area;
       }
-      const bool out = value(FS) >= 0;
-      for (int k = 0; k < dim; ++k) F[iu_ + k] = FS * (out ? UP[iu_ + k] : UB[iu_ + k]);
+      displacement_.boundaryFlux(FS, &UP[iu_], &UB[iu_], dim, &F[iu_]);
     }
   }
   // Viscous stress: normal derivative from the face value, transposed part from the cell gradient.

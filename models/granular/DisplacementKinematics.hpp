@@ -56,7 +56,8 @@ public:
     const double FS = normalFlux(f);
     double ub[2];
     exact(f.x, ctx.time, ub);
-    for (int i = 0; i < 2; ++i) F[i] = FS * (FS > 0 ? UP[i] : S(ub[i])); // the donor value
+    const S UB[2] = {S(ub[0]), S(ub[1])};
+    transport_.boundaryFlux(S(FS), UP, UB, 2, F);
   }
   template <class S>
   void cellResidualT(const CellGeom &c, const S *U, const S *Udot, const S *, const StepContext &,

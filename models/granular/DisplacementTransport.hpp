@@ -34,6 +34,11 @@ struct DisplacementTransport {
       F[i] = FS * ui;
     }
   }
+  // Boundary face flux: FS times the donor value, the cell's going out and the boundary's uB coming in.
+  template <class S> void boundaryFlux(const S &FS, const S *uP, const S *uB, int dim, S *F) const {
+    const bool out = value(FS) >= 0;
+    for (int i = 0; i < dim; ++i) F[i] = FS * (out ? uP[i] : uB[i]);
+  }
   // Cell residual V (du/dt - v^S [- u div v^S]); the face fluxes add div(v^S u).
   template <class S>
   void cellResidual(double volume, const S *u, const S *udot, const S *vS, const S &divVS, int dim,

@@ -41,12 +41,35 @@ std::vector<std::vector<double>> ReadTable(const std::string &path, std::vector<
   return rows;
 }
 
+Table LoadTable(const std::string &path, int skip) {
+  Table t;
+  t.rows = ReadTable(path, &t.names, skip);
+  return t;
+}
+
+size_t Table::column(const std::string &name) const {
+  const size_t col = std::find(names.begin(), names.end(), name) - names.begin();
+  if (col == names.size()) throw std::runtime_error("no column " + name);
+  return col;
+}
+
+double Table::max(const std::string &name) const {
+  const size_t col = column(name);
+  double m = -1e300;
+  for (const auto &r : rows) m = std::max(m, r.at(col));
+  return m;
+}
+
+double Table::min(const std::string &name) const {
+  const size_t col = column(name);
+  double m = 1e300;
+  for (const auto &r : rows) m = std::min(m, r.at(col));
+  return m;
+}
+
 double SeriesValue(const std::string &dir, const std::string &column, int row) {
-  std::vector<std::string> names;
-  const auto rows = ReadTable(dir + "/series.csv", &names);
-  const size_t col = std::find(names.begin(), names.end(), column) - names.begin();
-  if (col == names.size()) throw std::runtime_error("no column " + column);
-  return rows.at(row < 0 ? rows.size() + row : row).at(col);
+  const Table t = LoadTable(dir + "/series.csv");
+  return t.rows.at(row < 0 ? t.rows.size() + row : row).at(t.column(column));
 }
 
 } // namespace holdfast::test

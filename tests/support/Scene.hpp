@@ -18,6 +18,16 @@ double Order(double coarse, double fine, double ratio = 2.0);
 std::vector<std::vector<double>> ReadTable(const std::string &path, std::vector<std::string> *names,
                                            int skip = 0);
 
+// A numeric CSV file with its column names; column() throws on a name it lacks.
+struct Table {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> rows;
+  size_t column(const std::string &name) const;
+  double max(const std::string &name) const; // over all rows
+  double min(const std::string &name) const;
+};
+Table LoadTable(const std::string &path, int skip = 0);
+
 // Last row of a series.csv column, read on every rank.
 double SeriesValue(const std::string &dir, const std::string &column, int row = -1);
 

@@ -16,16 +16,8 @@ using namespace holdfast;
 
 namespace {
 
-struct Snapshot {
-  std::vector<std::string> names;
-  std::vector<std::vector<double>> rows;
-  size_t col(const std::string &n) const { return std::find(names.begin(), names.end(), n) - names.begin(); }
-};
-
-Snapshot Final(const std::string &out) {
-  Snapshot s;
-  s.rows = test::ReadTable(out + "/cells.0001.csv", &s.names, 1);
-  return s;
+test::Table Final(const std::string &out) {
+  return test::LoadTable(out + "/cells.0001.csv", 1);
 }
 
 } // namespace
@@ -37,14 +29,14 @@ TEST(Displacement, SimpleShearGivesTheExactCauchyGreenTensor) {
       "-holdfast_dt 0.05 -holdfast_time_end 0.5 -holdfast_output_interval 0.5 -pc_type lu -snes_rtol 1e-12 "
       "-holdfast_output " +
       out);
-  const Snapshot s = Final(out);
+  const test::Table s = Final(out);
   const double g = 0.5; // gamma_dot t
   double err = 0;
   for (const auto &r : s.rows) {
-    err = std::max(err, std::fabs(r[s.col("b_xx")] - (1 + g * g)));
-    err = std::max(err, std::fabs(r[s.col("b_xy")] - g));
-    err = std::max(err, std::fabs(r[s.col("b_yy")] - 1));
-    err = std::max(err, std::fabs(r[s.col("det_F")] - 1));
+    err = std::max(err, std::fabs(r[s.column("b_xx")] - (1 + g * g)));
+    err = std::max(err, std::fabs(r[s.column("b_xy")] - g));
+    err = std::max(err, std::fabs(r[s.column("b_yy")] - 1));
+    err = std::max(err, std::fabs(r[s.column("det_F")] - 1));
   }
   PetscPrintf(PETSC_COMM_WORLD, "simple shear, gamma = 0.5: max |b - b_exact|, |det F - 1| = %.2e\n", err);
   EXPECT_LT(err, 1e-6);
@@ -62,11 +54,11 @@ TEST(Displacement, QuarterRotationKeepsDetF) {
         "-ts_type bdf -ts_bdf_order 2 -pc_type lu -snes_rtol 1e-12 -snes_atol 1e-14 -holdfast_output %s",
         n, n, 0.25 / n, out.c_str());
     test::Scene(opts);
-    const Snapshot s = Final(out);
+    const test::Table s = Final(out);
     double err = 0;
     for (const auto &r : s.rows)
-      if (std::hypot(r[s.col("x")] - 0.5, r[s.col("y")] - 0.5) < 0.4)
-        err = std::max(err, std::fabs(r[s.col("det_F")] - 1));
+      if (std::hypot(r[s.column("x")] - 0.5, r[s.column("y")] - 0.5) < 0.4)
+        err = std::max(err, std::fabs(r[s.column("det_F")] - 1));
     PetscPrintf(PETSC_COMM_WORLD, "quarter rotation %d^2 (upwind, BDF2, dt = h/4): max |det F - 1| = %.3e\n",
                 n, err);
     EXPECT_LT(err, previous) << n;
@@ -88,13 +80,13 @@ TEST(Displacement, OnlyTheAdvectiveFormIsExactForAnExpansion) {
                     "-holdfast_output_interval 0.5 -ts_type bdf -ts_bdf_order 2 -pc_type lu -snes_rtol "
                     "1e-12 -holdfast_output ") +
         out + " -granular_displacement_form " + forms[k]);
-    const Snapshot s = Final(out);
+    const test::Table s = Final(out);
     const double f = 1 - std::exp(-0.5);
     err[k] = 0;
     for (const auto &r : s.rows) {
-      const double dx = r[s.col("x")] - 0.5, dy = r[s.col("y")] - 0.5;
-      err[k] = std::max(err[k],
-                        std::hypot(r[s.col("displacement_x")] - f * dx, r[s.col("displacement_y")] - f * dy));
+      const double dx = r[s.column("x")] - 0.5, dy = r[s.column("y")] - 0.5;
+      err[k] = std::max(
+          err[k], std::hypot(r[s.column("displacement_x")] - f * dx, r[s.column("displacement_y")] - f * dy));
     }
   }
   PetscPrintf(PETSC_COMM_WORLD, "expansion: max displacement error, conservative %.3e, advective %.3e\n",

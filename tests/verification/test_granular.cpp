@@ -13,20 +13,6 @@
 
 using namespace holdfast;
 
-namespace {
-
-// Largest value of a series column over all rows.
-double SeriesMax(const std::string &dir, const std::string &column) {
-  std::vector<std::string> names;
-  const auto rows = test::ReadTable(dir + "/series.csv", &names);
-  const size_t col = std::find(names.begin(), names.end(), column) - names.begin();
-  double m = -1e300;
-  for (const auto &r : rows) m = std::max(m, r.at(col));
-  return m;
-}
-
-} // namespace
-
 TEST(Granular, RealisticScaleWithoutDensityRamp) {
   const std::string out = "out/test_granular_4m";
   auto sim = test::Scene("-options_file " HOLDFAST_SOURCE_DIR "/cases/granular-dam-4m/scene.opts "
@@ -52,7 +38,7 @@ TEST(Granular, RealisticScaleWithoutDensityRamp) {
   ASSERT_EQ(sim->run(), 0);
   const double base = basePressure();
   const double steps = test::SeriesValue(out, "step"), rejected = test::SeriesValue(out, "rejected_steps");
-  const double newtonMax = SeriesMax(out, "newton_its");
+  const double newtonMax = test::LoadTable(out + "/series.csv").max("newton_its");
   const double area = test::SeriesValue(out, "soil_volume_m3");
   PetscPrintf(
       PETSC_COMM_WORLD,
@@ -78,15 +64,8 @@ TEST(Granular, BuiCollapseAtTenTimesTheThesisStep) {
               out);
   const double area0 = test::SeriesValue(out, "soil_volume_m3", 0),
                area = test::SeriesValue(out, "soil_volume_m3");
-  std::vector<std::string> names;
-  const auto rows = test::ReadTable(out + "/series.csv", &names);
-  const size_t iMin = std::find(names.begin(), names.end(), "min_soil") - names.begin();
-  const size_t iMax = std::find(names.begin(), names.end(), "max_soil") - names.begin();
-  double lo = 1e300, hi = -1e300;
-  for (const auto &r : rows) {
-    lo = std::min(lo, r.at(iMin));
-    hi = std::max(hi, r.at(iMax));
-  }
+  const test::Table series = test::LoadTable(out + "/series.csv");
+  const double lo = series.min("min_soil"), hi = series.max("max_soil");
   const double front = test::SeriesValue(out, "front_m");
   PetscPrintf(
       PETSC_COMM_WORLD,
@@ -108,7 +87,7 @@ TEST(Granular, ContinuationInMcRunsTenTimesTheThesisStep) {
               "-granular_mc_ramp_time 0.02 -holdfast_output " +
               out);
   const double steps = test::SeriesValue(out, "step"), rejected = test::SeriesValue(out, "rejected_steps");
-  const double newtonMax = SeriesMax(out, "newton_its");
+  const double newtonMax = test::LoadTable(out + "/series.csv").max("newton_its");
   PetscPrintf(PETSC_COMM_WORLD,
               "4 x 2 m dam at dt = 1e-3 s with m_c continuation: %g steps, %g rejected, at most %g Newton "
               "iterations per step\n",
@@ -131,12 +110,10 @@ TEST(Granular, EllipticSolidVelocityRemovesTheSurfaceStrain) {
         "-granular_mc_initial 1e2 -granular_mc_ramp_time 0.02 -granular_elliptic_aw 1.6e-3 "
         "-granular_displacement_velocity " +
         std::string(carriers[k]) + " -holdfast_output " + out);
-    std::vector<std::string> names;
-    const auto rows = test::ReadTable(out + "/cells.0001.csv", &names, 1);
-    const size_t ic = std::find(names.begin(), names.end(), "soil") - names.begin();
-    const size_t ie = std::find(names.begin(), names.end(), "strain_norm") - names.begin();
+    const test::Table cells = test::LoadTable(out + "/cells.0001.csv", 1);
+    const size_t ic = cells.column("soil"), ie = cells.column("strain_norm");
     surface[k] = 0;
-    for (const auto &r : rows)
+    for (const auto &r : cells.rows)
       if (r.at(ic) > 0.1 && r.at(ic) < 0.9) surface[k] = std::max(surface[k], r.at(ie));
   }
   PetscPrintf(PETSC_COMM_WORLD,
