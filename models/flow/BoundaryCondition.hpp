@@ -19,9 +19,14 @@ struct BoundaryCondition {
   std::string region;
   BoundaryKind kind = BoundaryKind::Wall;
   double velocity[3] = {0, 0, 0}; // wall (tangential: moving lid) or inlet velocity [m/s]
-  double pressure = 0;            // outlet pressure [Pa]
-  double water = 0;               // water fraction entering through an inlet or outlet [-]
-  bool exactVelocity = false;     // velocity from the manufactured solution (verification)
+  double pressure = 0;            // outlet pressure at pressureOrigin [Pa]
+  // An outlet beside a resting fluid column (the air over a soil heap) needs its hydrostatic pressure,
+  // p = pressure + pressureDensity g.(x - pressureOrigin): a uniform pressure there drives the column
+  // through the boundary (2 m/s of air through the Bui collapse's side, carrying soil out with it).
+  double pressureDensity = 0;           // [kg/m^3]
+  double pressureOrigin[3] = {0, 0, 0}; // [m]
+  double water = 0;                     // water fraction entering through an inlet or outlet [-]
+  bool exactVelocity = false;           // velocity from the manufactured solution (verification)
 
   bool fixesPressure() const { return kind == BoundaryKind::Outlet; }
   bool hasFlux() const {

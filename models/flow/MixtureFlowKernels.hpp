@@ -45,9 +45,11 @@ void MixtureFlow::boundaryState(const FaceGeom &f, const CellGeom &c, const S *U
     break;
   }
   // Pressure: prescribed at outlets, hydrostatically extrapolated elsewhere.
-  if (bc.fixesPressure())
-    UB[ip_] = S(bc.pressure);
-  else
+  if (bc.fixesPressure()) {
+    double r[3] = {0, 0, 0};
+    for (int k = 0; k < dim_; ++k) r[k] = f.x[k] - bc.pressureOrigin[k];
+    UB[ip_] = S(bc.pressure + bc.pressureDensity * gravityDot(r));
+  } else
     UB[ip_] = UP[ip_] + mix_.rho(water(UP)) * gravityDot(f.d);
   // Displacement: zero on walls (thesis 5.2.2), zero gradient elsewhere.
   if (iu_ >= 0 && bc.kind == BoundaryKind::Wall)

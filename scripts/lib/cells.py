@@ -49,3 +49,12 @@ def _line(cells, field, across, along, c0, coords):
         order = np.argsort(cells[along][sel])
         out += weight * np.interp(coords, cells[along][sel][order], cells[field][sel][order])
     return out
+
+
+def column_heights(cells, field="soil"):
+    """Height of a phase per cell column of a structured 2D mesh, h(x) = sum of field * volume / dx:
+    the free surface as the thesis draws it, without choosing a contour level. Returns (x, h)."""
+    xs = np.round(cells["x"], 10)
+    cols = np.unique(xs)
+    dx = np.median(np.diff(cols))
+    return cols, np.array([np.sum(cells[field][xs == xc] * cells["volume"][xs == xc]) / dx for xc in cols])

@@ -340,8 +340,10 @@ PetscErrorCode Simulation::PostStep(TS ts) {
   PetscCall(TSGetTime(ts, &t));
   PetscCall(TSGetPrevTime(ts, &tPrev));
   const double dt = t - tPrev; // the step just taken
-  // Round-off left between t and the end time is no step of its own.
-  if (sim->opt_.timeEnd - t < 1e-9 * sim->opt_.timeStep) {
+  // Round-off left between t and the end time is no step of its own: a sliver step of 1e-13 s (left by
+  // 14000 steps of 1e-4 s) puts 1e13 V on the diagonal of the transported fields beside the pressure
+  // block, and no Newton solve reaches its tolerance on that matrix.
+  if (sim->opt_.timeEnd - t < 1e-6 * std::max(dt, sim->opt_.timeStep)) {
     PetscCall(TSSetConvergedReason(ts, TS_CONVERGED_TIME));
     return 0;
   }

@@ -59,3 +59,28 @@ TEST(Tank, StaysAtRestHydrostatically) {
   EXPECT_LT(glob[3], 1e-12);
   EXPECT_EQ(test::SeriesValue("out/test_tank", "step"), 100);
 }
+
+// Air at rest beside an open side: an outlet holding the air column's hydrostatic pressure
+// (-bc_right_pressure_density, _origin) keeps it at rest (max |v| < 1e-8 m/s after 1 s), whereas a
+// uniform outlet pressure drives it through the side (here above 0.1 m/s; 2 m/s of air, carrying soil
+// out, in the Bui collapse).
+TEST(Tank, HydrostaticSideOutletKeepsAirAtRest) {
+  auto maxSpeed = [](const std::string &extra) {
+    const std::string out = "out/test_tank_outlet";
+    auto sim = test::Scene(
+        "-holdfast_physics free-surface -dm_plex_box_faces 10,10 -holdfast_dt 1e-2 "
+        "-holdfast_time_end 1 -bc_top_type outlet -bc_right_type outlet -holdfast_output " +
+        out +
+        " -snes_atol 1e-11 -snes_rtol 1e-14 -ksp_type preonly -pc_type lu -pc_factor_mat_solver_type mumps " +
+        extra);
+    EXPECT_EQ(sim->run(), 0);
+    return test::LoadTable(out + "/series.csv").max("max_speed_m_s");
+  };
+  const double hydrostatic = maxSpeed("-bc_right_pressure_density 1.2 -bc_right_pressure_origin 1,1");
+  const double uniform = maxSpeed("");
+  PetscPrintf(PETSC_COMM_WORLD,
+              "air beside an open side: max|v| %.3e m/s (hydrostatic outlet), %.3e m/s (uniform)\n",
+              hydrostatic, uniform);
+  EXPECT_LT(hydrostatic, 1e-8);
+  EXPECT_GT(uniform, 0.1);
+}
