@@ -40,6 +40,18 @@ struct ConvectionScheme {
     }
     return central;
   }
+
+  // The face value seen by a flux whose donor is the left cell with weight wL and the right one with
+  // 1 - wL (the flow's smoothed upwind switch); a negligible donor is not evaluated.
+  template <class S>
+  S donorWeighted(const S &phiL, const S &phiR, const S *gradL, const S *gradR, const double *d, int dim,
+                  double lambda, const S &wL) const {
+    const S wR = 1.0 - wL;
+    S phi = 0.0;
+    if (value(wL) > 1e-15) phi += wL * faceValue(phiL, phiR, gradL, gradR, d, dim, lambda, true);
+    if (value(wR) > 1e-15) phi += wR * faceValue(phiL, phiR, gradL, gradR, d, dim, lambda, false);
+    return phi;
+  }
 };
 
 } // namespace holdfast

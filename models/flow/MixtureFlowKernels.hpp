@@ -155,9 +155,7 @@ void MixtureFlow::interiorFluxT(const FaceGeom &f, const CellGeom &cl, const Cel
   // face viscosity from the cells' (a granular viscosity belongs to a cell's strain rate and pressure)
   const S muF = mms_.active ? S(mms_.viscosityAt(f.x)) : faceViscosity_.average(muL, muR, lam);
   for (int i = 0; i < dim; ++i) {
-    S ui = 0.0;
-    if (needL) ui += wL * convection_.faceValue(UL[i], UR[i], &QL[i * dim], &QR[i * dim], d, dim, lam, true);
-    if (needR) ui += wR * convection_.faceValue(UL[i], UR[i], &QL[i * dim], &QR[i * dim], d, dim, lam, false);
+    const S ui = convection_.donorWeighted(UL[i], UR[i], &QL[i * dim], &QR[i * dim], d, dim, lam, wL);
     S normalGrad = (UR[i] - UL[i]) / (dist * dn), transposed = 0.0;
     for (int k = 0; k < dim; ++k) {
       const S gik = (1.0 - lam) * QL[i * dim + k] + lam * QR[i * dim + k];

@@ -23,16 +23,9 @@ struct DisplacementTransport {
   template <class S>
   void faceFlux(const S &FS, const S *uL, const S *uR, const S *gradL, const S *gradR, const FaceGeom &f,
                 const S &wL, int dim, S *F) const {
-    const bool needL = value(wL) > 1e-15, needR = value(wL) < 1 - 1e-15;
-    for (int i = 0; i < dim; ++i) {
-      S ui = 0.0;
-      if (needL)
-        ui += wL * scheme.faceValue(uL[i], uR[i], &gradL[i * dim], &gradR[i * dim], f.d, dim, f.lambda, true);
-      if (needR)
-        ui += (1.0 - wL) *
-              scheme.faceValue(uL[i], uR[i], &gradL[i * dim], &gradR[i * dim], f.d, dim, f.lambda, false);
-      F[i] = FS * ui;
-    }
+    for (int i = 0; i < dim; ++i)
+      F[i] =
+          FS * scheme.donorWeighted(uL[i], uR[i], &gradL[i * dim], &gradR[i * dim], f.d, dim, f.lambda, wL);
   }
   // Boundary face flux: FS times the donor value, the cell's going out and the boundary's uB coming in.
   template <class S> void boundaryFlux(const S &FS, const S *uP, const S *uB, int dim, S *F) const {
