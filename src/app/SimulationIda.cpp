@@ -57,12 +57,14 @@ PetscErrorCode ProjectStateIntoBounds(SNESLineSearch ls, Vec ycor, Vec Y, PetscB
   return 0;
 }
 
-PetscErrorCode Jacobian(SNES, Vec ycor, Mat A, Mat B, void *user) {
+PetscErrorCode Jacobian(SNES snes, Vec ycor, Mat A, Mat B, void *user) {
   auto *c = static_cast<IdaContext *>(user);
   realtype t, cj;
+  PetscInt it; // so that a model's Picard warm-up (-granular_picard_iterations) applies under IDA too
+  PetscCall(SNESGetIterationNumber(snes, &it));
   PetscCall(Iterate(c, ycor, &t, &cj));
   PetscCall(c->sim->evaluateJacobian(t, CurrentStep(c->mem, 1.0 / cj), cj, c->y, c->yp, A, B,
-                                     c->sim->options().timeStep));
+                                     c->sim->options().timeStep, (int)it));
   return 0;
 }
 

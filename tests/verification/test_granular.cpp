@@ -121,3 +121,32 @@ TEST(Granular, EllipticSolidVelocityRemovesTheSurfaceStrain) {
               surface[1]);
   EXPECT_LT(surface[1], 0.5 * surface[0]);
 }
+
+TEST(Granular, PicardWarmUpAppliesUnderIda) {
+  // -granular_picard_iterations K holds the viscosity fixed in the Jacobian of the first K iterations of
+  // every nonlinear solve, under IDA too (it needs the SNES iteration number in IDA's Jacobian callback).
+  // It changes the path of each solve, not its answer.
+  double newtonMean[2], energy[2], steps[2];
+  const char *picard[] = {"0", "3"};
+  for (int k = 0; k < 2; ++k) {
+    const std::string out = std::string("out/test_granular_ida_picard") + picard[k];
+    test::Scene("-options_file " HOLDFAST_SOURCE_DIR "/cases/granular-dam-4m/scene.opts "
+                "-dm_plex_box_faces 30,10 -holdfast_time_end 5e-3 -holdfast_output_interval 0 "
+                "-holdfast_integrator ida -granular_mc_initial 1e2 -granular_mc_ramp_time 0.02 "
+                "-granular_picard_iterations " +
+                std::string(picard[k]) + " -holdfast_output " + out);
+    const test::Table series = test::LoadTable(out + "/series.csv");
+    steps[k] = test::SeriesValue(out, "step");
+    double sum = 0;
+    for (size_t r = 1; r < series.rows.size(); ++r) sum += series.rows[r].at(series.column("newton_its"));
+    newtonMean[k] = sum / steps[k];
+    energy[k] = test::SeriesValue(out, "kinetic_energy_J");
+  }
+  PetscPrintf(
+      PETSC_COMM_WORLD,
+      "IDA on the dam to 5 ms: %g / %g steps, %.2f / %.2f nonlinear iterations a step, kinetic energy "
+      "%.6g / %.6g J (Picard 0 / 3)\n",
+      steps[0], steps[1], newtonMean[0], newtonMean[1], energy[0], energy[1]);
+  EXPECT_GT(newtonMean[1], newtonMean[0] + 0.5); // measured 3.82 -> 5.07; equal if IDA ignored Picard
+  EXPECT_LT(std::fabs(energy[1] - energy[0]) / energy[0], 1e-4);
+}
