@@ -148,5 +148,5 @@ TEST(Granular, PicardWarmUpAppliesUnderIda) {
       "%.6g / %.6g J (Picard 0 / 3)\n",
       steps[0], steps[1], newtonMean[0], newtonMean[1], energy[0], energy[1]);
   EXPECT_GT(newtonMean[1], newtonMean[0] + 0.5); // measured 3.82 -> 5.07; equal if IDA ignored Picard
-  EXPECT_LT(std::fabs(energy[1] - energy[0]) / energy[0], 1e-4);
+  EXPECT_LT(std::fabs(energy[1] - energy[0]) / energy[0], 1e-3); // IDA rtol 1e-4; measured: equal to 6 digits
 }
