@@ -1,4 +1,8 @@
-"""Scene files for experiments."""
+"""Scene files and options for experiments."""
+
+# The continuation in m_c over the first 20 ms, from 1e2 s: no driver passes the first step of the Bui
+# collapse at m_c = 1e5 s without it.
+MC_RAMP = ["-granular_mc_initial", "1e2", "-granular_mc_ramp_time", "0.02"]
 
 
 def without_direct_solver(scene, path):
