@@ -25,18 +25,32 @@ add_library(sacado_headers INTERFACE)
 target_include_directories(sacado_headers SYSTEM INTERFACE ${Sacado_INCLUDE_DIRS} ${Sacado_TPL_INCLUDE_DIRS})
 target_link_libraries(sacado_headers INTERFACE trilinos_sacado trilinos_teuchoscore)
 
-file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp models/*.cpp)
-list(FILTER CORE_SOURCES EXCLUDE REGEX "src/app/main.cpp$")
+# Three libraries, so that the layering is the compiler's to enforce, not a convention:
+#   holdfast_core   mesh, assembly, solvers, io: sees include/ only, never models/;
+#   holdfast_models the physics (models/): sees the core's public headers, not its solvers or io;
+#   holdfast_app    the composition root (src/app): the registry of models, the run, main.
+file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS src/mesh/*.cpp src/assembly/*.cpp src/solvers/*.cpp
+     src/io/*.cpp)
 add_library(holdfast_core ${CORE_SOURCES})
-target_include_directories(holdfast_core PUBLIC include ${CMAKE_SOURCE_DIR} ${METIS_INCLUDE_DIR})
+target_include_directories(holdfast_core PUBLIC include PRIVATE ${METIS_INCLUDE_DIR})
 target_include_directories(holdfast_core SYSTEM PUBLIC ${HDF5_MPI_INCLUDE_DIR})
 target_compile_options(holdfast_core PUBLIC -Wall -Wextra)
 target_link_libraries(holdfast_core PUBLIC PkgConfig::PETSC MPI::MPI_CXX MPI::MPI_C sacado_headers
-                      ${METIS_LIBRARY} SUNDIALS::ida_shared SUNDIALS::nvecpetsc_shared
-                      SUNDIALS::sunnonlinsolpetscsnes_shared ${HDF5_MPI_LIBRARY})
+                      PRIVATE ${METIS_LIBRARY} ${HDF5_MPI_LIBRARY})
+
+file(GLOB_RECURSE MODEL_SOURCES CONFIGURE_DEPENDS models/*.cpp)
+add_library(holdfast_models ${MODEL_SOURCES})
+target_include_directories(holdfast_models PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(holdfast_models PUBLIC holdfast_core)
+
+file(GLOB APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
+list(FILTER APP_SOURCES EXCLUDE REGEX "src/app/main.cpp$")
+add_library(holdfast_app ${APP_SOURCES})
+target_link_libraries(holdfast_app PUBLIC holdfast_models holdfast_core SUNDIALS::ida_shared
+                      SUNDIALS::nvecpetsc_shared SUNDIALS::sunnonlinsolpetscsnes_shared)
 
 add_executable(holdfast src/app/main.cpp)
-target_link_libraries(holdfast PRIVATE holdfast_core)
+target_link_libraries(holdfast PRIVATE holdfast_app)
 
 enable_testing()
 add_subdirectory(tests)

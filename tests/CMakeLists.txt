@@ -1,6 +1,6 @@
 # GoogleTest executables inside PETSc; verification tests also run on 2 MPI ranks.
 add_library(test_support STATIC support/Scene.cpp support/main.cpp)
-target_link_libraries(test_support PUBLIC holdfast_core GTest::gtest)
+target_link_libraries(test_support PUBLIC holdfast_app GTest::gtest)
 target_compile_definitions(test_support PUBLIC HOLDFAST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 function(holdfast_test name)
@@ -64,3 +64,7 @@ add_test(NAME porous_2ranks COMMAND ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe $
 add_test(NAME porous_dambreak_3d_2ranks COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_scene3d.py
          $<TARGET_FILE:holdfast> ${CMAKE_SOURCE_DIR} ${MPIEXEC_EXECUTABLE} porous-dam-break-3d 0.05 --drift 1e-3
          -dm_plex_box_faces 12,6,6 WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+add_test(NAME layering COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_layering.py ${CMAKE_SOURCE_DIR})
+
+holdfast_test(verify_pressure_level verification/test_pressure_level.cpp)
+holdfast_mpi_test(pressure_level verify_pressure_level)

@@ -31,19 +31,34 @@ public:
   }
   int numGradientValues() const { return nq_ * dim_; }
 
+  // The global unknowns of a global vector, on every rank.
+  PetscErrorCode globalValues(Vec U, std::vector<double> *G) const;
+
   PetscInt ownedIndex(PetscInt cell) const { return ownedIndex_[cell]; } // into a global vector array
   PetscInt localIndex(PetscInt cell) const { return localIndex_[cell]; } // into a local vector array
   const std::vector<PetscInt> &neighbours(PetscInt cell) const { return neighbours_[cell]; }
 
 private:
   void gradients(const PetscScalar *U, const StepContext &ctx);
-  void gradientDerivatives(const PetscScalar *U, const StepContext &ctx);
+  template <class AD> void gradientDerivatives(const PetscScalar *U, const StepContext &ctx);
+  template <class AD>
+  PetscErrorCode jacobianT(const StepContext &ctx, PetscReal shift, const PetscScalar *U,
+                           const PetscScalar *Udot, Mat J);
   const double *cellState(const PetscScalar *U, PetscInt c) const { return &U[localIndex_[c]]; }
+  PetscErrorCode loadGlobals(const PetscScalar *U); // G_ from a local state, on every rank
 
   Mesh &mesh_;
   Physics &phys_;
   int dim_, nc_, nq_;
   PetscInt pinCell_ = -1; // local cell whose pinned component carries the gauge condition
+  bool wide_ = false;     // the stencil needs more derivatives than ADReal holds: ADRealWide
+  // Global unknowns: ng_ of them, held by the first rank at local offset gLocal_ and owned offset gOwned_
+  // (-1 elsewhere), global index gIndex_ everywhere; their values G_, broadcast at each evaluation.
+  int ng_ = 0;
+  PetscInt gLocal_ = -1, gOwned_ = -1, gIndex_ = -1;
+  std::vector<double> G_;
+  std::vector<PetscInt> ownedCells_; // the owned cells in order: the rows of the global-coupling blocks
+  size_t globalCoupling_ = 0;        // where in rowBlock_ the global-coupling values start
   std::vector<PetscInt> localIndex_, ownedIndex_;
   std::vector<std::vector<PetscInt>> neighbours_; // per cell, the other cell of each interior face
   std::vector<double> minv_;                      // per cell and quantity: inverse LSQ matrix (dim x dim)
@@ -52,7 +67,10 @@ private:
   std::vector<double> dQ_;                        // per cell: (nq*dim) x ((1 + nneigh) * nc)
   std::vector<size_t> dQOffset_;
   std::vector<std::vector<PetscInt>> stencil_; // per owned cell: the cells its equations depend on, sorted
-  std::vector<double> rowBlock_;               // per owned cell: its Jacobian rows over its stencil
+  // per owned cell: its Jacobian rows over its stencil; then, with global unknowns, per owned cell the
+  // columns of the globals in its rows (nc x ng), per owned cell its columns in the global rows (ng x nc),
+  // and this rank's part of the global rows' own columns (ng x ng): the values of the COO pattern
+  std::vector<double> rowBlock_;
   std::vector<size_t> rowOffset_;
 };
 

@@ -20,6 +20,8 @@ struct Mesh {
   std::vector<int> level;                            // 0 owned, 1 face neighbour of an owned cell, 2 beyond
   std::vector<std::string> regions;                  // named regions (boundary and volume), same on all ranks
   double lower[3] = {0, 0, 0}, upper[3] = {0, 0, 0}; // bounding box [m]
+  double rotation = 0;      // -holdfast_mesh_rotation, counter-clockwise in the (x, y) plane [rad]
+  PetscInt globalHost = -1; // on the first rank, the point whose section dofs are the global unknowns
 
   ~Mesh();
 };

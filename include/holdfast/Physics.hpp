@@ -30,7 +30,9 @@ struct StepContext {
   int nonlinearIteration = -1;
 };
 
-// Signatures shared by both scalar types; see MixtureFlow for what each one means.
+// Signatures shared by the scalar types; see MixtureFlow for what each one means. G holds the global
+// unknowns (Layout::globals of them, the same on every rank): the cell kernels see them, and
+// cellGlobalResidual gives a cell's part of each global equation, which the assembler sums over the mesh.
 #define HOLDFAST_PHYSICS_KERNELS(S, SPEC)                                                                    \
   virtual void faceDifferences(const FaceGeom &, const S *UL, const S *UR, S *delta) const SPEC;             \
   virtual void boundaryDifferences(const FaceGeom &, const CellGeom &, const S *UP, const StepContext &,     \
@@ -39,8 +41,10 @@ struct StepContext {
                             const S *QL, const S *QR, const StepContext &, S *F) const SPEC;                 \
   virtual void boundaryFlux(const FaceGeom &, const CellGeom &, const S *UP, const S *QP,                    \
                             const StepContext &, S *F) const SPEC;                                           \
-  virtual void cellResidual(const CellGeom &, const S *U, const S *Udot, const S *Q, const StepContext &,    \
-                            S *R) const SPEC;                                                                \
+  virtual void cellResidual(const CellGeom &, const S *U, const S *Udot, const S *Q, const S *G,             \
+                            const StepContext &, S *R) const SPEC;                                           \
+  virtual void cellGlobalResidual(const CellGeom &, const S *U, const S *G, const StepContext &, S *RG)      \
+      const SPEC;                                                                                            \
   virtual void pinResidual(const CellGeom &, const S *U, const StepContext &, S *R) const SPEC;
 
 class Physics {
@@ -53,13 +57,9 @@ public:
   virtual bool boundaryInGradient(int q, int region) const = 0;
   // Component whose equation is replaced by a gauge condition in one cell (-1: none).
   virtual int pinnedComponent() const { return -1; }
-  // Components that physically lie in [lower, upper] (e.g. a phase fraction): every Newton iterate is
-  // projected into these bounds, so no trial state has a negative density.
-  struct Bound {
-    int component;
-    double lower, upper;
-  };
-  virtual std::vector<Bound> bounds() const { return {}; }
+  // Component whose level is a gauge (pinned, or fixed by a mean condition), -1 when boundaries fix it:
+  // errors against an exact solution remove its mean difference.
+  virtual int gaugedComponent() const { return pinnedComponent(); }
   // Initial state of a cell.
   virtual void initialState(const CellGeom &cell, double *U) const = 0;
   // Exact solution at x, t when the scene has one (verification); false otherwise.
@@ -76,6 +76,7 @@ public:
 
   HOLDFAST_PHYSICS_KERNELS(double, = 0)
   HOLDFAST_PHYSICS_KERNELS(ADReal, = 0)
+  HOLDFAST_PHYSICS_KERNELS(ADRealWide, = 0)
 };
 
 // CRTP adapter: Derived implements each kernel once as `template <class S> void name(...)`.
@@ -83,6 +84,11 @@ template <class Derived> class PhysicsT : public Physics {
   const Derived &self() const { return static_cast<const Derived &>(*this); }
 
 public:
+  // Defaults a physics without global unknowns or a gauge row does not write (Derived's own hide them).
+  template <class S>
+  void cellGlobalResidualT(const CellGeom &, const S *, const S *, const StepContext &, S *) const {}
+  template <class S> void pinResidualT(const CellGeom &, const S *, const StepContext &, S *) const {}
+
 #define HOLDFAST_FORWARD(S)                                                                                  \
   void faceDifferences(const FaceGeom &f, const S *UL, const S *UR, S *delta) const override {               \
     self().template faceDifferencesT<S>(f, UL, UR, delta);                                                   \
@@ -99,15 +105,20 @@ public:
                     S *F) const override {                                                                   \
     self().template boundaryFluxT<S>(f, c, UP, QP, ctx, F);                                                  \
   }                                                                                                          \
-  void cellResidual(const CellGeom &c, const S *U, const S *Udot, const S *Q, const StepContext &ctx, S *R)  \
+  void cellResidual(const CellGeom &c, const S *U, const S *Udot, const S *Q, const S *G,                    \
+                    const StepContext &ctx, S *R) const override {                                           \
+    self().template cellResidualT<S>(c, U, Udot, Q, G, ctx, R);                                              \
+  }                                                                                                          \
+  void cellGlobalResidual(const CellGeom &c, const S *U, const S *G, const StepContext &ctx, S *RG)          \
       const override {                                                                                       \
-    self().template cellResidualT<S>(c, U, Udot, Q, ctx, R);                                                 \
+    self().template cellGlobalResidualT<S>(c, U, G, ctx, RG);                                                \
   }                                                                                                          \
   void pinResidual(const CellGeom &c, const S *U, const StepContext &ctx, S *R) const override {             \
     self().template pinResidualT<S>(c, U, ctx, R);                                                           \
   }
   HOLDFAST_FORWARD(double)
   HOLDFAST_FORWARD(ADReal)
+  HOLDFAST_FORWARD(ADRealWide)
 #undef HOLDFAST_FORWARD
 };
 

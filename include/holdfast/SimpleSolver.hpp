@@ -14,7 +14,6 @@
 // current (u, p), so the corrected fluxes are the consistent ones. A, B, B^T, C and J_ff are the
 // AD derivatives of the same term code the Newton solver uses: no kernel exists twice.
 #include "holdfast/Layout.hpp"
-#include "holdfast/Physics.hpp"
 #include <petscdm.h>
 #include <petscsnes.h>
 #include <vector>
@@ -23,8 +22,7 @@ namespace holdfast {
 
 class SimpleSolver {
 public:
-  SimpleSolver(const Layout &layout, std::vector<Physics::Bound> bounds)
-      : layout_(layout), bounds_(std::move(bounds)) {}
+  explicit SimpleSolver(const Layout &layout) : layout_(layout) {}
   ~SimpleSolver();
   PetscErrorCode readOptions(MPI_Comm comm);
   // Turns snes (whose function and Jacobian the TS has set) into a SIMPLE solver.
@@ -37,16 +35,16 @@ private:
   PetscErrorCode extractBlocks(Mat J);
   PetscErrorCode pressureStep(Vec X, Vec F, PetscBool *ok);
   PetscErrorCode subSolve(KSP ksp, Mat A, Vec b, Vec x, PetscBool *ok);
-  PetscErrorCode clip(Vec X);
+  PetscErrorCode clip(Vec X, size_t i); // transported field i into its bounds
 
   const Layout &layout_;
-  std::vector<Physics::Bound> bounds_;
   PetscReal relaxU_ = 1.0, relaxP_ = 1.0, relaxC_ = 1.0; // tuned: see the SIMPLE section of README
   PetscInt correctors_ = 3, maxIt_ = 200;
   PetscInt krylov_ = 0;
   bool ready_ = false;
   IS isU_ = nullptr, isP_ = nullptr;
-  std::vector<IS> isC_; // the transported fields, solved in layout order
+  std::vector<IS> isC_;     // the transported fields, solved in layout order
+  std::vector<int> fieldC_; // their layout fields
   Mat A_ = nullptr, Bt_ = nullptr, B_ = nullptr, C_ = nullptr; // Bt_ is scaled by D^-1
   Mat BDB_ = nullptr, S_ = nullptr;                            // B D^-1 B^T and C - B D^-1 B^T
   std::vector<Mat> Jc_;

@@ -1,6 +1,7 @@
 #pragma once
 // A run of one scene: mesh, physics, layout, assembly, the time stepper, monitors and output.
 #include "holdfast/Assembler.hpp"
+#include "holdfast/FieldSets.hpp"
 #include "holdfast/Mesh.hpp"
 #include "holdfast/Physics.hpp"
 #include "holdfast/SimpleSolver.hpp"
@@ -55,7 +56,6 @@ private:
   PetscErrorCode setUpSection();
   PetscErrorCode setUpSolver();
   PetscErrorCode excludeAlgebraicFromErrorTest();
-  PetscErrorCode setFieldValues(Vec v, int field, PetscScalar value) const; // every cell's components
   PetscErrorCode writeSnapshot(Vec U, double time);
   PetscErrorCode record(PetscInt step, double time, double dt, PetscInt newton, PetscInt krylov,
                         PetscInt rejected, bool stopped, Vec U);
@@ -69,6 +69,7 @@ private:
   Mesh mesh_;
   std::unique_ptr<Physics> physics_;
   std::unique_ptr<Assembler> assembler_;
+  FieldSets fieldSets_;
   std::unique_ptr<SimpleSolver> simple_; // -holdfast_driver simple
   TS ts_ = nullptr;
   Vec U_ = nullptr;

@@ -13,14 +13,16 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
   const int dim = mesh.dim;
   const std::vector<std::string> &regions = mesh.regions;
   auto m = std::make_unique<MixtureFlow>();
-  m->floor_ = mesh.lower[dim - 1];
   m->dim_ = dim;
   m->layout_.dim = dim;
-  m->layout_.add("velocity", dim);
-  m->ip_ = m->layout_.add("pressure", 1);
+  m->layout_.add("velocity", dim, FieldRole::Velocity);
+  m->ip_ = m->layout_.add("pressure", 1, FieldRole::Pressure);
   m->granular_ = kind == Kind::Granular;
   if (m->granular_) m->phase_ = "soil";
-  if (freeSurface) m->ic_ = m->layout_.add(m->phase_, 1);
+  if (freeSurface) {
+    m->ic_ = m->layout_.add(m->phase_, 1, FieldRole::Fraction);
+    m->layout_.bound(0.0, 1.0);
+  }
   if (m->granular_) {
     PetscBool displacement = PETSC_FALSE;
     PetscInt form = (PetscInt)m->displacement_.form, scheme = (PetscInt)m->displacement_.scheme.kind,
@@ -49,27 +51,21 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
     m->displacement_.scheme.kind = (ConvectionKind)scheme;
     PetscCheck(m->elliptic_.aw > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
                "-granular_elliptic_aw must be positive [m^2]");
-    if (displacement && carrier == 1) m->ivs_ = m->layout_.add("solid_velocity", dim);
-    if (displacement) m->iu_ = m->layout_.add("displacement", dim);
-  }
-  {
-    const int nc = m->layout_.components, nq = nc + 1;
-    PetscCheck(
-        2 * (nc + nq * dim) <= kMaxDerivatives, comm, PETSC_ERR_SUP,
-        "A face sees %d unknowns and gradients, more than the %d derivatives of ADReal (3D granular with "
-        "displacement); raise kMaxDerivatives in include/holdfast/AD.hpp",
-        2 * (nc + nq * dim), kMaxDerivatives);
+    if (displacement && carrier == 1) m->ivs_ = m->layout_.add("solid_velocity", dim, FieldRole::Auxiliary);
+    if (displacement) m->iu_ = m->layout_.add("displacement", dim, FieldRole::Displacement);
   }
   PetscCheck(m->layout_.components <= kMaxComponents, comm, PETSC_ERR_SUP,
              "MixtureFlow holds at most %d unknowns", kMaxComponents);
   MixtureProperties &mix = m->mix_;
   mix.twoPhase = freeSurface;
   if (m->granular_) mix.densityHeavy = 2650;
-  m->gravity_[dim - 1] = freeSurface ? -9.81 : 0.0;
+  m->body_.dim = dim;
+  m->body_.g[dim - 1] = freeSurface ? -9.81 : 0.0;
 
   PetscInt convection = (PetscInt)m->convection_.kind, fraction = (PetscInt)m->fraction_.scheme, mms = 0;
   PetscInt ng = dim;
-  PetscBool hasBoxes = PETSC_FALSE, pinSet = PETSC_FALSE, pin = PETSC_FALSE, rcTransient = PETSC_TRUE,
+  PetscInt level = (PetscInt)PressureLevelKind::Pin;
+  PetscBool hasBoxes = PETSC_FALSE, levelSetByUser = PETSC_FALSE, rcTransient = PETSC_TRUE,
             rcHarmonic = kind == Kind::Granular ? PETSC_TRUE : PETSC_FALSE, hydro = PETSC_TRUE;
   const char *mmsNames[] = {"none", "steady", "unsteady"};
   constexpr int kMaxBoxes = 8;
@@ -79,12 +75,14 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
                (PetscInt)(kind == Kind::Granular ? FaceViscosityKind::Harmonic : m->faceViscosity_.kind);
   double dxRef = 0;
   const std::string icBoxOption = "-ic_" + m->phase_ + "_box";
+  PetscBool gravitySet = PETSC_FALSE, levelSet = PETSC_FALSE;
   PetscOptionsBegin(comm, NULL, "Incompressible (mixture) flow", "holdfast");
   PetscCall(PetscOptionsReal("-flow_density", "Density of the single fluid [kg/m^3]", NULL, mix.density,
                              &mix.density, NULL));
   PetscCall(PetscOptionsReal("-flow_viscosity", "Dynamic viscosity of the single fluid [Pa s]", NULL,
                              mix.viscosity, &mix.viscosity, NULL));
-  PetscCall(PetscOptionsRealArray("-flow_gravity", "Gravity vector [m/s^2]", NULL, m->gravity_, &ng, NULL));
+  PetscCall(PetscOptionsRealArray("-flow_gravity", "Gravity vector, any direction [m/s^2]", NULL, m->body_.g,
+                                  &ng, &gravitySet));
   PetscCall(PetscOptionsEList("-flow_convection", "Momentum convection scheme", NULL, kConvectionNames, 4,
                               kConvectionNames[convection], &convection, NULL));
   PetscCall(PetscOptionsReal("-flow_blending", "CDS weight of the blended convection scheme [-]", NULL,
@@ -104,9 +102,12 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
   PetscCall(PetscOptionsBool("-flow_rhiechow_transient",
                              "Include rho/dt in the Rhie-Chow momentum coefficient (thesis: yes)", NULL,
                              rcTransient, &rcTransient, NULL));
-  PetscCall(PetscOptionsBool("-flow_pressure_pin",
-                             "Fix the pressure gauge in one cell (default: when no boundary fixes pressure)",
-                             NULL, pin, &pin, &pinSet));
+  PetscCall(
+      PetscOptionsEList("-flow_pressure_level",
+                        "Level of the pressure: pin (zero in one cell), mean (zero mean, by a Lagrange "
+                        "multiplier, the global field pressure_level) or boundary (an outlet fixes it); "
+                        "default pin when no boundary fixes the pressure, boundary otherwise",
+                        NULL, kPressureLevelNames, 3, kPressureLevelNames[level], &level, &levelSetByUser));
   PetscCall(PetscOptionsEList("-mms", "Manufactured solution (verification)", NULL, mmsNames, 3, mmsNames[0],
                               &mms, NULL));
   PetscCall(PetscOptionsReal("-mms_viscosity", "Base viscosity mu0 of the manufactured solution [Pa s]", NULL,
@@ -134,6 +135,11 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
                                ": boxes xmin,xmax,ymin,ymax[,zmin,zmax], one after the other (up to 8) [m]")
                                   .c_str(),
                               NULL, boxes, &nbox, &hasBoxes));
+    PetscCall(PetscOptionsReal(("-ic_" + m->phase_ + "_level").c_str(),
+                               ("Initial " + m->phase_ +
+                                " below this height, measured against gravity from the origin (-g.x/|g|) [m]")
+                                   .c_str(),
+                               NULL, m->icLevel_, &m->icLevel_, &levelSet));
     PetscCall(PetscOptionsEList(
         "-vof_interpolation", "Mixture rule of density and viscosity: linear (3.36) or arctan (3.52)", NULL,
         kInterpolationNames, 2, kInterpolationNames[interpolation], &interpolation, NULL));
@@ -151,6 +157,22 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
                                &mix.densityHeavy, NULL));
   }
   PetscOptionsEnd();
+  PetscCheck(!gravitySet || ng == dim, comm, PETSC_ERR_ARG_SIZ, "-flow_gravity needs %d components, got %d",
+             dim, (int)ng);
+  for (int k = 0; k < dim; ++k)
+    PetscCheck(std::isfinite(m->body_.g[k]), comm, PETSC_ERR_ARG_OUTOFRANGE, "-flow_gravity must be finite");
+  PetscCheck(!levelSet || std::isfinite(m->icLevel_), comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-ic_%s_level must be finite [m]", m->phase_.c_str());
+  PetscCheck(!levelSet || m->body_.magnitude() > 0, comm, PETSC_ERR_ARG_INCOMP,
+             "-ic_%s_level is a height against gravity, and -flow_gravity is zero", m->phase_.c_str());
+  { // the floor: the lowest corner of the bounding box against gravity
+    m->floor_ = 1e300;
+    for (int corner = 0; corner < (1 << dim); ++corner) {
+      double x[3];
+      for (int k = 0; k < dim; ++k) x[k] = (corner >> k) & 1 ? mesh.upper[k] : mesh.lower[k];
+      m->floor_ = std::min(m->floor_, m->body_.height(x));
+    }
+  }
   mix.interpolation.kind = (InterpolationKind)interpolation;
   PetscCheck(mix.interpolation.steepness > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-vof_interpolation_steepness must be positive");
@@ -182,6 +204,13 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
              "%s needs %d numbers (min,max per direction) per box, got %" PetscInt_FMT, icBoxOption.c_str(),
              2 * dim, nbox);
   m->icWaterBoxes_.assign(boxes, boxes + nbox);
+  // The hydrostatic start from boxes measures depth along the last axis.
+  PetscCheck(!freeSurface || !hydro || nbox == 0 || (m->body_.axis() == dim - 1 && m->body_.g[dim - 1] < 0) ||
+                 m->body_.magnitude() == 0,
+             comm, PETSC_ERR_ARG_INCOMP,
+             "A hydrostatic start from %s needs gravity along -%c; give the initial %s by -ic_%s_level, or "
+             "-ic_hydrostatic 0",
+             icBoxOption.c_str(), "xyz"[dim - 1], m -> phase_.c_str(), m->phase_.c_str());
   m->convection_.kind = (ConvectionKind)convection;
   m->fraction_.scheme = (FractionScheme)fraction;
   m->rhieChow_.transient = rcTransient;
@@ -267,7 +296,27 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
     anyPressure = anyPressure || bc.fixesPressure();
     m->bcs_.push_back(bc);
   }
-  m->pinPressure_ = pinSet ? (bool)pin : !anyPressure;
+  PressureLevel &pl = m->level_;
+  pl.kind = levelSetByUser ? (PressureLevelKind)level
+                           : (anyPressure ? PressureLevelKind::Boundary : PressureLevelKind::Pin);
+  PetscCheck(!anyPressure || pl.kind == PressureLevelKind::Boundary, comm, PETSC_ERR_ARG_INCOMP,
+             "-flow_pressure_level %s: an outlet already fixes the pressure level",
+             kPressureLevelNames[level]);
+  PetscCheck(anyPressure || pl.kind != PressureLevelKind::Boundary, comm, PETSC_ERR_ARG_INCOMP,
+             "-flow_pressure_level boundary: no boundary of this mesh fixes the pressure (no outlet)");
+  pl.dim = dim;
+  pl.rhoRef = mix.twoPhase ? mix.densityHeavy : mix.density;
+  if (pl.kind == PressureLevelKind::Mean) {
+    double local[2] = {0, 0}, global[2];
+    for (PetscInt c = 0; c < mesh.numCells; ++c)
+      if (mesh.level[c] == 0) {
+        local[0] += mesh.cells[c].volume;
+        local[1] += 1;
+      }
+    PetscCallMPI(MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, comm));
+    pl.meanVolume = global[0] / global[1];
+    m->ilambda_ = m->layout_.addGlobal("pressure_level", 1, false);
+  }
   *physics = std::move(m);
   return 0;
 }
@@ -290,12 +339,13 @@ void MixtureFlow::initialState(const CellGeom &cell, double *U) const {
         inside = inside && cell.x[k] >= icWaterBoxes_[b + 2 * k] && cell.x[k] <= icWaterBoxes_[b + 2 * k + 1];
       if (inside) c = 1.0;
     }
+    if (body_.height(cell.x) <= icLevel_) c = 1.0;
     U[ic_] = c;
   }
   if (icHydrostatic_) {
     // Hydrostatic pressure of the initial water (soil), zero at its surface (air weight neglected).
-    const double h = surfaceAbove(cell.x) - cell.x[dim_ - 1];
-    U[ip_] = ic_ >= 0 && h > 0 && c > 0 ? mix_.densityHeavy * (-gravity_[dim_ - 1]) * h : 0.0;
+    const double h = std::max(surfaceAbove(cell.x), icLevel_) - body_.height(cell.x);
+    U[ip_] = ic_ >= 0 && h > 0 && c > 0 ? mix_.densityHeavy * body_.magnitude() * h : 0.0;
   }
 }
 
@@ -374,7 +424,7 @@ void MixtureFlow::cellMonitors(const CellGeom &cell, const double *U, double *v)
     v[5] = c;
     // Surge front (run-out): farthest cell of the floor layer holding mostly water (soil).
     const double h = std::pow(cell.volume, 1.0 / dim_);
-    v[6] = (c >= 0.5 && cell.x[dim_ - 1] - floor_ < 0.75 * h) ? cell.x[0] : -1e300;
+    v[6] = (c >= 0.5 && body_.height(cell.x) - floor_ < 0.75 * h) ? cell.x[0] : -1e300;
   }
 }
 

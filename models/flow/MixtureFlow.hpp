@@ -14,8 +14,10 @@
 #include "models/flow/BoundaryCondition.hpp"
 #include "models/flow/ConvectionScheme.hpp"
 #include "models/flow/FaceViscosity.hpp"
+#include "models/flow/GravityPotential.hpp"
 #include "models/flow/ManufacturedSolution.hpp"
 #include "models/flow/MixtureProperties.hpp"
+#include "models/flow/PressureLevel.hpp"
 #include "models/flow/RhieChowFlux.hpp"
 #include "models/flow/UpwindWeight.hpp"
 #include "models/granular/DisplacementTransport.hpp"
@@ -30,7 +32,9 @@ namespace holdfast {
 
 class MixtureFlow : public PhysicsT<MixtureFlow> {
 public:
-  static constexpr int kMaxComponents = 8; // size of the boundary-state buffers
+  // Size of the boundary-state buffers: the most unknowns this model holds (3D velocity, pressure,
+  // fraction, solid velocity and displacement).
+  static constexpr int kMaxComponents = 3 + 1 + 1 + 3 + 3;
   // Reads the -flow_*, -vof_*, -mms_*, -ic_* and -bc_<region>_* options.
   // What the fluid is: one phase; water and air; or a rigid-perfectly-plastic soil and air (thesis ch. 3).
   enum class Kind { SinglePhase, FreeSurface, Granular };
@@ -41,19 +45,15 @@ public:
   bool boundaryInGradient(int q, int region) const override {
     return q < layout_.components || bcs_[region].fixesPressure();
   }
-  int pinnedComponent() const override { return pinPressure_ ? ip_ : -1; }
+  int pinnedComponent() const override { return level_.kind == PressureLevelKind::Pin ? ip_ : -1; }
+  int gaugedComponent() const override { return level_.kind == PressureLevelKind::Boundary ? -1 : ip_; }
   const ManufacturedSolution &manufactured() const { return mms_; }
   int pressureIndex() const { return ip_; }
   int waterIndex() const { return ic_; }
   const MixtureProperties &mixture() const { return mix_; }
-  const double *gravity() const { return gravity_; }
   // Initial state of a cell from the -ic_* options (or the manufactured solution at t = 0).
   void initialState(const CellGeom &cell, double *U) const override;
   bool exactSolution(const double *x, double t, double *U) const override;
-  std::vector<Bound> bounds() const override {
-    if (ic_ < 0) return {};
-    return {{ic_, 0.0, 1.0}};
-  }
   std::vector<Monitor> monitors() const override;
   std::vector<std::string> derivedFields() const override;
   void cellDerived(const CellGeom &cell, const double *U, const double *Q, double time,
@@ -72,8 +72,10 @@ public:
   void boundaryFluxT(const FaceGeom &f, const CellGeom &c, const S *UP, const S *QP, const StepContext &ctx,
                      S *F) const;
   template <class S>
-  void cellResidualT(const CellGeom &c, const S *U, const S *Udot, const S *Q, const StepContext &ctx,
-                     S *R) const;
+  void cellResidualT(const CellGeom &c, const S *U, const S *Udot, const S *Q, const S *G,
+                     const StepContext &ctx, S *R) const;
+  template <class S>
+  void cellGlobalResidualT(const CellGeom &c, const S *U, const S *G, const StepContext &ctx, S *RG) const;
   template <class S> void pinResidualT(const CellGeom &c, const S *U, const StepContext &ctx, S *R) const;
 
 private:
@@ -92,14 +94,17 @@ private:
     for (int k = 0; k < dd; ++k) grad[k] = value(Q[k]);
     return mix_.mu(water(U), S(granularRheology_.viscosity(value(U[ip_]), grad, dim_, ctx.time)));
   }
-  double gravityDot(const double *d) const {
-    double s = 0;
-    for (int k = 0; k < dim_; ++k) s += gravity_[k] * d[k];
-    return s;
+  // Volume flux through face f that carries the displacement: the soil's, c_f F (3.34), or that of the
+  // elliptic solid velocity (5.3) with face value vSf, vSf.n A.
+  template <class S> S carrierFlux(const FaceGeom &f, const S &cf, const S &Fv, const S *vSf) const {
+    if (ivs_ < 0) return cf * Fv;
+    S FS = 0.0;
+    for (int k = 0; k < dim_; ++k) FS += vSf[k] * f.n[k] * f.area;
+    return FS;
   }
   template <class S>
   void boundaryState(const FaceGeom &f, const CellGeom &c, const S *UP, const StepContext &ctx, S *UB) const;
-  double surfaceAbove(const double *x) const; // top of the initial water above x, or -inf [m]
+  double surfaceAbove(const double *x) const; // height of the initial water's top above x, or -inf [m]
 
   Layout layout_;
   int dim_ = 2, ip_ = 2, ic_ = -1;
@@ -118,14 +123,16 @@ private:
   DisplacementTransport displacement_;
   EllipticSolidVelocity elliptic_;
   ManufacturedSolution mms_;
-  double gravity_[3] = {0, 0, 0};
-  bool pinPressure_ = false;
+  GravityPotential body_; // the body force, from -flow_gravity
+  PressureLevel level_;
+  int ilambda_ = -1; // the multiplier of the mean pressure level, in the global block
   std::vector<BoundaryCondition> bcs_;
   // initial condition
   double icVelocity_[3] = {0, 0, 0};
   std::vector<double> icWaterBoxes_; // boxes of initial water, 2 dim numbers each [m]
   bool icHydrostatic_ = true;
-  double floor_ = 0; // lowest coordinate along gravity, for the surge-front monitor [m]
+  double floor_ = 0;        // lowest height along gravity, for the surge-front monitor [m]
+  double icLevel_ = -1e300; // heavy phase below this height (-ic_<phase>_level) [m]
 };
 
 } // namespace holdfast

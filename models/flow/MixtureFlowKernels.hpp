@@ -10,7 +10,7 @@ void MixtureFlow::faceDifferencesT(const FaceGeom &f, const S *UL, const S *UR, 
   const int nc = layout_.components;
   for (int k = 0; k < nc; ++k) delta[k] = UR[k] - UL[k];
   const S rhoF = (1.0 - f.lambda) * mix_.rho(water(UL)) + f.lambda * mix_.rho(water(UR));
-  delta[nc] = UR[ip_] - UL[ip_] - rhoF * gravityDot(f.d);
+  delta[nc] = UR[ip_] - UL[ip_] + rhoF * body_.difference(f.d);
 }
 
 template <class S>
@@ -48,9 +48,9 @@ void MixtureFlow::boundaryState(const FaceGeom &f, const CellGeom &c, const S *U
   if (bc.fixesPressure()) {
     double r[3] = {0, 0, 0};
     for (int k = 0; k < dim_; ++k) r[k] = f.x[k] - bc.pressureOrigin[k];
-    UB[ip_] = S(bc.pressure + bc.pressureDensity * gravityDot(r));
+    UB[ip_] = S(bc.pressure - bc.pressureDensity * body_.difference(r));
   } else
-    UB[ip_] = UP[ip_] + mix_.rho(water(UP)) * gravityDot(f.d);
+    UB[ip_] = UP[ip_] - mix_.rho(water(UP)) * body_.difference(f.d);
   // Displacement: zero on walls (thesis 5.2.2), zero gradient elsewhere.
   if (iu_ >= 0 && bc.kind == BoundaryKind::Wall)
     for (int k = 0; k < dim_; ++k) UB[iu_ + k] = 0.0;
@@ -76,7 +76,7 @@ void MixtureFlow::boundaryDifferencesT(const FaceGeom &f, const CellGeom &c, con
   S UB[kMaxComponents];
   boundaryState(f, c, UP, ctx, UB);
   for (int k = 0; k < nc; ++k) delta[k] = UB[k] - UP[k];
-  delta[nc] = UB[ip_] - UP[ip_] - mix_.rho(water(UP)) * gravityDot(f.d);
+  delta[nc] = UB[ip_] - UP[ip_] + mix_.rho(water(UP)) * body_.difference(f.d);
 }
 
 template <class S>
@@ -106,7 +106,7 @@ void MixtureFlow::interiorFluxT(const FaceGeom &f, const CellGeom &cl, const Cel
   const S DR = rhieChow_.coefficient(cr, UR, dim, rhoR, muR, ctx.operatorStep(), porous_.cellScales(mR),
                                      porous_.resistance(mR, UR, dim));
   const S rhoF = (1.0 - lam) * rhoL + lam * rhoR;
-  const S delta = UR[ip_] - UL[ip_] - rhoF * gravityDot(d);
+  const S delta = UR[ip_] - UL[ip_] + rhoF * body_.difference(d);
   S un = 0.0, Bd = 0.0;
   for (int k = 0; k < dim; ++k) {
     un += ((1.0 - lam) * UL[k] + lam * UR[k]) * n[k];
@@ -141,11 +141,9 @@ void MixtureFlow::interiorFluxT(const FaceGeom &f, const CellGeom &cl, const Cel
     // or by the elliptic solid velocity (5.3)
     if (ivs_ >= 0) elliptic_.faceFlux(f.area, dist, &UL[ivs_], &UR[ivs_], dim, &F[ivs_]);
     if (iu_ >= 0) {
-      S FS = cf * Fv;
-      if (ivs_ >= 0) {
-        FS = 0.0;
-        for (int k = 0; k < dim; ++k) FS += ((1.0 - lam) * UL[ivs_ + k] + lam * UR[ivs_ + k]) * n[k] * f.area;
-      }
+      S vSf[3];
+      for (int k = 0; k < dim && ivs_ >= 0; ++k) vSf[k] = (1.0 - lam) * UL[ivs_ + k] + lam * UR[ivs_ + k];
+      const S FS = carrierFlux(f, cf, Fv, vSf);
       const S wS = ivs_ >= 0 ? upwind_.left(FS, f.area) : wL;
       displacement_.faceFlux(FS, &UL[iu_], &UR[iu_], &QL[iu_ * dim], &QR[iu_ * dim], f, wS, dim, &F[iu_]);
     }
@@ -188,7 +186,7 @@ void MixtureFlow::boundaryFluxT(const FaceGeom &f, const CellGeom &c, const S *U
   } else if (bc.kind == BoundaryKind::Outlet) {
     const S D = rhieChow_.coefficient(c, UP, dim, rhoP, cellViscosity(c, UP, QP, ctx), ctx.operatorStep(),
                                       porous_.cellScales(m), porous_.resistance(m, UP, dim));
-    const S delta = UB[ip_] - UP[ip_] - rhoP * gravityDot(d);
+    const S delta = UB[ip_] - UP[ip_] + rhoP * body_.difference(d);
     S un = 0.0, Bd = 0.0;
     for (int k = 0; k < dim; ++k) {
       un += UP[k] * n[k];
@@ -205,11 +203,7 @@ void MixtureFlow::boundaryFluxT(const FaceGeom &f, const CellGeom &c, const S *U
     rhoConv = mix_.rho(cf);
     if (ivs_ >= 0) elliptic_.faceFlux(f.area, dperp, &UP[ivs_], &UB[ivs_], dim, &F[ivs_]);
     if (iu_ >= 0) {
-      S FS = cf * Fv;
-      if (ivs_ >= 0) {
-        FS = 0.0;
-        for (int k = 0; k < dim; ++k) FS += UB[ivs_ + k] * n[k] * f.area;
-      }
+      const S FS = carrierFlux(f, cf, Fv, &UB[ivs_ >= 0 ? ivs_ : 0]);
       displacement_.boundaryFlux(FS, &UP[iu_], &UB[iu_], dim, &F[iu_]);
     }
   }
@@ -224,7 +218,7 @@ void MixtureFlow::boundaryFluxT(const FaceGeom &f, const CellGeom &c, const S *U
 }
 
 template <class S>
-void MixtureFlow::cellResidualT(const CellGeom &c, const S *U, const S *Udot, const S *Q,
+void MixtureFlow::cellResidualT(const CellGeom &c, const S *U, const S *Udot, const S *Q, const S *G,
                                 const StepContext &ctx, S *R) const {
   const int nc = layout_.components;
   const S cw = water(U), rho = mix_.rho(cw);
@@ -240,7 +234,7 @@ void MixtureFlow::cellResidualT(const CellGeom &c, const S *U, const S *Udot, co
   for (int i = 0; i < dim_; ++i)
     R[i] = c.volume * (transient * (rho * Udot[i] + U[i] * mix_.drhodc(cw) * cdot) + added * rho * Udot[i] +
                        Q[nc * dim_ + i] + rho * kappa * U[i] - source[i]);
-  R[ip_] = 0.0;
+  R[ip_] = level_.kind == PressureLevelKind::Mean ? level_.continuity(c, G[ilambda_]) : S(0.0);
   if (ic_ >= 0) R[ic_] = c.volume * porous_.fractionStorage(m.porosity) * Udot[ic_];
   if (ivs_ >= 0) elliptic_.cellResidual(c.volume, cw, U, &U[ivs_], dim_, &R[ivs_]);
   if (iu_ >= 0) { // du/dt = v^S: c_S v (div v^S = c_S div v + v.grad c_S) or the elliptic one
@@ -255,9 +249,13 @@ void MixtureFlow::cellResidualT(const CellGeom &c, const S *U, const S *Udot, co
 
 template <class S>
 void MixtureFlow::pinResidualT(const CellGeom &c, const S *U, const StepContext &ctx, S *R) const {
-  // Scaled like a continuity row, D sum(A/|d|) with D ~ dt/rho.
-  const double rhoRef = mix_.twoPhase ? mix_.densityHeavy : mix_.density;
-  R[ip_] = U[ip_] * (c.sumAreaOverDist * ctx.timeStep / rhoRef);
+  R[ip_] = level_.pin(c, U[ip_], ctx.timeStep);
+}
+
+template <class S>
+void MixtureFlow::cellGlobalResidualT(const CellGeom &c, const S *U, const S *, const StepContext &ctx,
+                                      S *RG) const {
+  if (level_.kind == PressureLevelKind::Mean) RG[ilambda_] = level_.constraint(c, U[ip_], ctx.timeStep);
 }
 
 } // namespace holdfast

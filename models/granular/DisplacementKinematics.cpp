@@ -9,7 +9,7 @@ PetscErrorCode DisplacementKinematics::create(MPI_Comm comm, const Mesh &mesh,
   PetscCheck(mesh.dim == 2, comm, PETSC_ERR_SUP, "-holdfast_physics kinematics is 2D");
   auto m = std::make_unique<DisplacementKinematics>();
   m->layout_.dim = 2;
-  m->layout_.add("displacement", 2);
+  m->layout_.add("displacement", 2, FieldRole::Displacement);
   static const char *const motions[] = {"shear", "rotation", "expansion"};
   PetscInt motion = 0, nc = 2;
   PetscBool centreSet = PETSC_FALSE;

@@ -60,14 +60,13 @@ public:
     transport_.boundaryFlux(S(FS), UP, UB, 2, F);
   }
   template <class S>
-  void cellResidualT(const CellGeom &c, const S *U, const S *Udot, const S *, const StepContext &,
+  void cellResidualT(const CellGeom &c, const S *U, const S *Udot, const S *, const S *, const StepContext &,
                      S *R) const {
     double v[2];
     velocity(c.x, v);
     const S vS[2] = {S(v[0]), S(v[1])};
     transport_.cellResidual(c.volume, U, Udot, vS, S(motion_ == Expansion ? 2 * rate_ : 0.0), 2, R);
   }
-  template <class S> void pinResidualT(const CellGeom &, const S *, const StepContext &, S *) const {}
 
 private:
   void velocity(const double *x, double *v) const;

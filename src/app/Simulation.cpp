@@ -64,12 +64,14 @@ PetscErrorCode Simulation::setUp(MPI_Comm comm) {
   PetscCall(CreateMesh(comm, &mesh_));
   PetscCall(CreatePhysics(comm, mesh_, &physics_));
   PetscCall(setUpSection());
+  PetscCall(fieldSets_.create(mesh_.dm, physics_->layout()));
   assembler_ = std::make_unique<Assembler>(mesh_, *physics_);
   PetscCall(assembler_->setUp());
   PetscCall(assembler_->createMatrix(&J_));
 
   PetscCall(DMCreateGlobalVector(mesh_.dm, &U_));
   PetscCall(PetscObjectSetName((PetscObject)U_, "state"));
+  PetscCall(VecSet(U_, 0.0)); // the global unknowns start at zero
   PetscScalar *u;
   PetscCall(VecGetArray(U_, &u));
   for (PetscInt c = 0; c < mesh_.numCells; ++c)
@@ -94,7 +96,22 @@ PetscErrorCode Simulation::setUpSection() {
   for (PetscInt c = 0; c < mesh_.numCells; ++c) {
     PetscCall(PetscSectionSetDof(s, c, L.components));
     for (size_t f = 0; f < L.fields.size(); ++f)
-      PetscCall(PetscSectionSetFieldDof(s, c, (PetscInt)f, L.fields[f].components));
+      if (!L.fields[f].global())
+        PetscCall(PetscSectionSetFieldDof(s, c, (PetscInt)f, L.fields[f].components));
+  }
+  if (L.globals > 0) {
+    PetscInt host = mesh_.globalHost, found;
+    PetscCallMPI(MPI_Allreduce(&host, &found, 1, MPIU_INT, MPI_MAX, comm_));
+    PetscCheck(found >= 0, comm_, PETSC_ERR_SUP,
+               "The first rank holds no vertex of its own to carry the %d global unknowns: a finer mesh or "
+               "fewer ranks",
+               L.globals);
+  }
+  if (L.globals > 0 && mesh_.globalHost >= 0) { // the global unknowns, on one vertex of the first rank
+    PetscCall(PetscSectionSetDof(s, mesh_.globalHost, L.globals));
+    for (size_t f = 0; f < L.fields.size(); ++f)
+      if (L.fields[f].global())
+        PetscCall(PetscSectionSetFieldDof(s, mesh_.globalHost, (PetscInt)f, L.fields[f].components));
   }
   PetscCall(PetscSectionSetUp(s));
   PetscCall(DMSetLocalSection(mesh_.dm, s));
@@ -131,14 +148,14 @@ PetscErrorCode Simulation::setUpSolver() {
                               "Nonlinear solver of each step: monolithic Newton-Krylov, or segregated SIMPLE",
                               NULL, drivers, 2, drivers[driver], &driver, NULL));
   PetscOptionsEnd();
-  auto simple = std::make_unique<SimpleSolver>(physics_->layout(), physics_->bounds());
+  auto simple = std::make_unique<SimpleSolver>(physics_->layout());
   PetscCall(simple->readOptions(comm_)); // checked and listed in -help whichever driver runs
   if (driver == 1) {
     SNES snes;
     PetscCall(TSGetSNES(ts_, &snes));
     PetscCall(simple->attach(snes));
     simple_ = std::move(simple);
-  } else if (!physics_->bounds().empty()) {
+  } else if (physics_->layout().anyBounded()) {
     SNES snes;
     SNESLineSearch ls;
     PetscCall(TSGetSNES(ts_, &snes));
@@ -148,11 +165,14 @@ PetscErrorCode Simulation::setUpSolver() {
   return 0;
 }
 
-// With TS error control (-ts_adapt_type basic), the algebraic pressure has no local truncation error
-// of its own: its tolerances are made infinite, as IDA's error test leaves it out.
+// With TS error control (-ts_adapt_type basic), an algebraic field (the pressure, an elliptic solid
+// velocity) has no local truncation error of its own: its tolerances are made infinite, as IDA's error
+// test leaves it out.
 PetscErrorCode Simulation::excludeAlgebraicFromErrorTest() {
-  const int ip = physics_->layout().indexOf("pressure");
-  if (ip < 0) return 0;
+  const Layout &L = physics_->layout();
+  bool any = false;
+  for (const FieldInfo &f : L.fields) any = any || !f.differential;
+  if (!any) return 0;
   PetscReal atol, rtol;
   PetscCall(TSGetTolerances(ts_, &atol, NULL, &rtol, NULL));
   Vec va, vr;
@@ -160,50 +180,21 @@ PetscErrorCode Simulation::excludeAlgebraicFromErrorTest() {
   PetscCall(VecDuplicate(U_, &vr));
   PetscCall(VecSet(va, atol));
   PetscCall(VecSet(vr, rtol));
-  PetscCall(setFieldValues(va, ip, PETSC_MAX_REAL));
-  PetscCall(setFieldValues(vr, ip, PETSC_MAX_REAL));
+  for (size_t f = 0; f < L.fields.size(); ++f)
+    if (!L.fields[f].differential) {
+      PetscCall(fieldSets_.set(va, (int)f, PETSC_MAX_REAL));
+      PetscCall(fieldSets_.set(vr, (int)f, PETSC_MAX_REAL));
+    }
   PetscCall(TSSetTolerances(ts_, atol, va, rtol, vr));
   PetscCall(VecDestroy(&va));
   PetscCall(VecDestroy(&vr));
   return 0;
 }
 
-PetscErrorCode Simulation::setFieldValues(Vec v, int field, PetscScalar value) const {
-  const FieldInfo &f = physics_->layout().fields[field];
-  PetscInt n;
-  PetscScalar *a;
-  PetscCall(VecGetLocalSize(v, &n));
-  PetscCall(VecGetArray(v, &a));
-  for (PetscInt i = 0; i < n; i += physics_->layout().components)
-    for (int k = 0; k < f.components; ++k) a[i + f.offset + k] = value;
-  PetscCall(VecRestoreArray(v, &a));
-  return 0;
-}
-
 // The next iterate is X - lambda Y; clip Y so that X - Y (and so every lambda in (0, 1]) stays within
 // the physical bounds of the bounded components.
 PetscErrorCode Simulation::ProjectIntoBounds(SNESLineSearch, Vec X, Vec Y, PetscBool *changed, void *ctx) {
-  auto *sim = static_cast<Simulation *>(ctx);
-  const std::vector<Physics::Bound> bounds = sim->physics_->bounds();
-  const PetscScalar *x;
-  PetscScalar *y;
-  PetscCall(VecGetArrayRead(X, &x));
-  PetscCall(VecGetArray(Y, &y));
-  *changed = PETSC_FALSE;
-  for (PetscInt c = 0; c < sim->mesh_.numCells; ++c) {
-    const PetscInt o = sim->assembler_->ownedIndex(c);
-    if (o < 0) continue;
-    for (const auto &b : bounds) {
-      const PetscInt i = o + b.component;
-      const double next = x[i] - y[i], clipped = std::min(b.upper, std::max(b.lower, next));
-      if (clipped != next) {
-        y[i] = x[i] - clipped;
-        *changed = PETSC_TRUE;
-      }
-    }
-  }
-  PetscCall(VecRestoreArray(Y, &y));
-  PetscCall(VecRestoreArrayRead(X, &x));
+  PetscCall(static_cast<Simulation *>(ctx)->fieldSets_.boundStep(X, Y, changed));
   return 0;
 }
 
@@ -299,7 +290,7 @@ PetscErrorCode Simulation::monitorValues(Vec U, std::vector<double> *values) {
 
 PetscErrorCode Simulation::errors(double time, std::vector<double> *err) {
   const Layout &L = physics_->layout();
-  const int nc = L.components, ip = physics_->pinnedComponent();
+  const int nc = L.components, ip = physics_->gaugedComponent();
   std::vector<double> ex(nc), local(nc + 2, 0.0), global(nc + 2);
   const PetscScalar *u;
   PetscCall(VecGetArrayRead(U_, &u));
@@ -327,8 +318,8 @@ PetscErrorCode Simulation::errors(double time, std::vector<double> *err) {
   err->clear();
   for (const FieldInfo &f : L.fields) {
     double s = 0;
-    for (int k = 0; k < f.components; ++k) s += global[f.offset + k];
-    err->push_back(std::sqrt(s));
+    for (int k = 0; k < f.components && !f.global(); ++k) s += global[f.offset + k];
+    err->push_back(std::sqrt(s)); // 0 for a global field: an exact solution is one of the cells
   }
   return 0;
 }
@@ -402,8 +393,9 @@ PetscErrorCode Simulation::Monitor(TS ts, PetscInt step, PetscReal time, Vec U, 
 // Iteration and rejection counts are totals since the start.
 PetscErrorCode Simulation::record(PetscInt step, double time, double dt, PetscInt newton, PetscInt krylov,
                                   PetscInt rejected, bool stopped, Vec U) {
-  std::vector<double> mon;
+  std::vector<double> mon, globals;
   PetscCall(monitorValues(U, &mon));
+  PetscCall(assembler_->globalValues(U, &globals));
   const std::vector<holdfast::Monitor> names = physics_->monitors();
   PetscLogDouble now;
   PetscCall(PetscTime(&now));
@@ -422,6 +414,10 @@ PetscErrorCode Simulation::record(PetscInt step, double time, double dt, PetscIn
     if (!rank) {
       fprintf(csv_, "step,time_s,dt_s,newton_its,krylov_its,rejected_steps,wall_s");
       for (const auto &m : names) fprintf(csv_, ",%s", m.name.c_str());
+      for (const FieldInfo &f : physics_->layout().fields) // the global unknowns, by name
+        for (int k = 0; k < f.components && f.global(); ++k)
+          f.components > 1 ? fprintf(csv_, ",%s_%d", f.name.c_str(), k)
+                           : fprintf(csv_, ",%s", f.name.c_str());
       fprintf(csv_, "\n");
     }
   }
@@ -429,6 +425,7 @@ PetscErrorCode Simulation::record(PetscInt step, double time, double dt, PetscIn
     fprintf(csv_, "%d,%.10g,%.6g,%d,%d,%d,%.4f", (int)step, time, dt, (int)dNewton, (int)dKrylov,
             (int)(rejected - rejected_), now - wallStart_);
     for (double v : mon) fprintf(csv_, ",%.12g", v);
+    for (double v : globals) fprintf(csv_, ",%.12g", v);
     fprintf(csv_, "\n");
     fflush(csv_);
   }

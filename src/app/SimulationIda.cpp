@@ -96,10 +96,10 @@ PetscErrorCode Simulation::runIda() {
   PetscCheck(reason > 0, comm_, PETSC_ERR_NOT_CONVERGED, "The implicit Euler start step of IDA failed");
   PetscCall(VecAYPX(Udot, -1.0, U_)); // U(t0) - U(0)
   PetscCall(VecScale(Udot, 1.0 / t0));
-  // Differential (1) and algebraic (0) components: pressure has no time derivative.
-  const int ip = physics_->layout().indexOf("pressure");
+  // Differential (1) and algebraic (0) fields: the pressure and an elliptic field have no time derivative.
   PetscCall(VecSet(id, 1.0));
-  if (ip >= 0) PetscCall(setFieldValues(id, ip, 0.0));
+  for (size_t f = 0; f < physics_->layout().fields.size(); ++f)
+    if (!physics_->layout().fields[f].differential) PetscCall(fieldSets_.set(id, (int)f, 0.0));
   PetscCall(VecPointwiseMult(Udot, Udot, id)); // algebraic components have no derivative
   N_Vector y = N_VMake_Petsc(U_, sun), yp = N_VMake_Petsc(Udot, sun), nid = N_VMake_Petsc(id, sun);
   c.mem = IDACreate(sun);
@@ -119,7 +119,7 @@ PetscErrorCode Simulation::runIda() {
   PetscCall(SNESSetDM(snes, mesh_.dm));
   PetscCall(SNESSetJacobian(snes, J_, J_, Jacobian, &c));
   PetscCall(SNESSetFromOptions(snes));
-  if (!physics_->bounds().empty()) {
+  if (physics_->layout().anyBounded()) {
     SNESLineSearch ls;
     PetscCall(SNESGetLineSearch(snes, &ls));
     PetscCall(SNESLineSearchSetPreCheck(ls, ProjectStateIntoBounds, &c));

@@ -119,18 +119,15 @@ PetscErrorCode Assembler::setUp() {
   Q_.assign((size_t)n * nq_ * dim_, 0.0);
   dQ_.assign(dQOffset_[n], 0.0);
   // The AD seeds of a face (both cells' unknowns and gradients) and of a cell's gradients (itself and
-  // its neighbours) must fit the fixed derivative capacity.
+  // its neighbours) choose the derivative type, the same on every rank.
   unsigned long localMax = 0, maxNeighbours;
   for (PetscInt c = 0; c < n; ++c) localMax = std::max(localMax, (unsigned long)neighbours_[c].size());
   PetscCallMPI(MPI_Allreduce(&localMax, &maxNeighbours, 1, MPI_UNSIGNED_LONG, MPI_MAX,
                              PetscObjectComm((PetscObject)dm)));
-  PetscCheck(
-      2 * (nc_ + nq_ * dim_) <= kMaxDerivatives && (int)(1 + maxNeighbours) * nc_ <= kMaxDerivatives &&
-          maxNeighbours < 32,
-      PETSC_COMM_SELF, PETSC_ERR_SUP,
-      "%d unknowns per cell with %d gradient quantities and up to %d neighbours exceed the AD capacity of %d "
-      "derivatives (holdfast/AD.hpp)",
-      nc_, nq_, (int)maxNeighbours, kMaxDerivatives);
+  const int seeds = std::max(2 * (nc_ + nq_ * dim_), (int)(1 + maxNeighbours) * nc_);
+  wide_ = seeds > kMaxDerivatives;
+  PetscCall(PetscInfo(NULL, "holdfast: %d derivatives per local stencil, %s\n", seeds,
+                      wide_ ? "ADRealWide" : "ADReal"));
 
   // Jacobian stencil of each owned cell: itself, its neighbours and theirs (sorted).
   stencil_.assign(n, {});
@@ -148,7 +145,23 @@ PetscErrorCode Assembler::setUp() {
     }
     rowOffset_[c + 1] = rowOffset_[c] + stencil_[c].size() * nc_ * nc_;
   }
-  rowBlock_.assign(rowOffset_[n], 0.0);
+  ownedCells_.clear();
+  for (PetscInt c = 0; c < n; ++c)
+    if (ownedIndex_[c] >= 0) ownedCells_.push_back(c);
+  ng_ = phys_.layout().globals;
+  G_.assign(ng_, 0.0);
+  if (ng_ > 0) {
+    PetscInt goff = 0;
+    if (mesh_.globalHost >= 0) {
+      PetscCall(PetscSectionGetOffset(local, mesh_.globalHost, &gLocal_));
+      PetscCall(PetscSectionGetOffset(global, mesh_.globalHost, &goff));
+      gOwned_ = goff - rstart;
+    }
+    PetscCallMPI(MPI_Bcast(&goff, 1, MPIU_INT, 0, PetscObjectComm((PetscObject)dm)));
+    gIndex_ = goff;
+  }
+  globalCoupling_ = rowOffset_[n];
+  rowBlock_.assign(globalCoupling_ + 2 * ownedCells_.size() * nc_ * ng_ + (size_t)ng_ * ng_, 0.0);
 
   // Gauge cell: the owned cell nearest the lower corner of the domain, the same on any rank count.
   pinCell_ = -1;
@@ -174,6 +187,24 @@ PetscErrorCode Assembler::setUp() {
         MPI_Allreduce(&mine, &best, 1, MPI_DOUBLE_INT, MPI_MINLOC, PetscObjectComm((PetscObject)dm)));
     if (best.rank == rank) pinCell_ = cand;
   }
+  return 0;
+}
+
+PetscErrorCode Assembler::loadGlobals(const PetscScalar *U) {
+  if (!ng_) return 0;
+  for (int k = 0; k < ng_ && gLocal_ >= 0; ++k) G_[k] = U[gLocal_ + k];
+  PetscCallMPI(MPI_Bcast(G_.data(), ng_, MPI_DOUBLE, 0, PetscObjectComm((PetscObject)mesh_.dm)));
+  return 0;
+}
+
+PetscErrorCode Assembler::globalValues(Vec U, std::vector<double> *G) const {
+  G->assign(ng_, 0.0);
+  if (!ng_) return 0;
+  const PetscScalar *u;
+  PetscCall(VecGetArrayRead(U, &u));
+  for (int k = 0; k < ng_ && gOwned_ >= 0; ++k) (*G)[k] = u[gOwned_ + k];
+  PetscCall(VecRestoreArrayRead(U, &u));
+  PetscCallMPI(MPI_Bcast(G->data(), ng_, MPI_DOUBLE, 0, PetscObjectComm((PetscObject)mesh_.dm)));
   return 0;
 }
 
@@ -210,16 +241,16 @@ void Assembler::gradients(const PetscScalar *U, const StepContext &ctx) {
   }
 }
 
-void Assembler::gradientDerivatives(const PetscScalar *U, const StepContext &ctx) {
+template <class AD> void Assembler::gradientDerivatives(const PetscScalar *U, const StepContext &ctx) {
   const PetscInt n = mesh_.numCells;
   const int qd = nq_ * dim_;
-  std::vector<ADReal> UP(nc_), UN(nc_), delta(nq_), acc(qd);
+  std::vector<AD> UP(nc_), UN(nc_), delta(nq_), acc(qd);
   for (PetscInt c = 0; c < n; ++c) {
     if (mesh_.level[c] > 1) continue;
     const int nvar = (int)(1 + neighbours_[c].size()) * nc_;
     const double *u = cellState(U, c);
-    for (int k = 0; k < nc_; ++k) UP[k] = ADReal(nvar, k, u[k]);
-    for (auto &a : acc) a = ADReal(nvar, 0.0);
+    for (int k = 0; k < nc_; ++k) UP[k] = AD(nvar, k, u[k]);
+    for (auto &a : acc) a = AD(nvar, 0.0);
     int j = 0;
     for (int id : mesh_.cellFaces[c]) {
       const FaceGeom &f = mesh_.faces[id];
@@ -227,7 +258,7 @@ void Assembler::gradientDerivatives(const PetscScalar *U, const StepContext &ctx
       if (f.right >= 0) {
         ++j;
         const double *un = cellState(U, f.left == c ? f.right : f.left);
-        for (int k = 0; k < nc_; ++k) UN[k] = ADReal(nvar, j * nc_ + k, un[k]);
+        for (int k = 0; k < nc_; ++k) UN[k] = AD(nvar, j * nc_ + k, un[k]);
         if (f.left == c)
           phys_.faceDifferences(f, UP.data(), UN.data(), delta.data());
         else
@@ -243,7 +274,7 @@ void Assembler::gradientDerivatives(const PetscScalar *U, const StepContext &ctx
     for (int q = 0; q < nq_; ++q) {
       const double *Mi = &minv_[((size_t)c * nq_ + q) * dim_ * dim_];
       for (int a = 0; a < dim_; ++a) {
-        ADReal s(nvar, 0.0);
+        AD s(nvar, 0.0);
         for (int b = 0; b < dim_; ++b) s += Mi[a * dim_ + b] * acc[q * dim_ + b];
         Q_[(size_t)c * qd + q * dim_ + a] = s.val();
         for (int v = 0; v < nvar; ++v) dq[(size_t)(q * dim_ + a) * nvar + v] = s.dx(v);
@@ -254,6 +285,7 @@ void Assembler::gradientDerivatives(const PetscScalar *U, const StepContext &ctx
 
 PetscErrorCode Assembler::residual(const StepContext &ctx, const PetscScalar *U, const PetscScalar *Udot,
                                    PetscScalar *F) {
+  PetscCall(loadGlobals(U));
   gradients(U, ctx);
   const int qd = nq_ * dim_;
   for (PetscInt c = 0; c < mesh_.numCells; ++c)
@@ -276,9 +308,20 @@ PetscErrorCode Assembler::residual(const StepContext &ctx, const PetscScalar *U,
   }
   for (PetscInt c = 0; c < mesh_.numCells; ++c) {
     if (ownedIndex_[c] < 0) continue;
-    phys_.cellResidual(mesh_.cells[c], cellState(U, c), &Udot[ownedIndex_[c]], &Q_[(size_t)c * qd], ctx,
-                       R.data());
+    phys_.cellResidual(mesh_.cells[c], cellState(U, c), &Udot[ownedIndex_[c]], &Q_[(size_t)c * qd], G_.data(),
+                       ctx, R.data());
     for (int k = 0; k < nc_; ++k) F[ownedIndex_[c] + k] += R[k];
+  }
+  if (ng_ > 0) { // the global rows: sums over the cells of all ranks, on the first
+    std::vector<double> rg(ng_), sum(ng_, 0.0), total(ng_);
+    for (PetscInt c : ownedCells_) {
+      std::fill(rg.begin(), rg.end(), 0.0);
+      phys_.cellGlobalResidual(mesh_.cells[c], cellState(U, c), G_.data(), ctx, rg.data());
+      for (int k = 0; k < ng_; ++k) sum[k] += rg[k];
+    }
+    PetscCallMPI(MPI_Reduce(sum.data(), total.data(), ng_, MPI_DOUBLE, MPI_SUM, 0,
+                            PetscObjectComm((PetscObject)mesh_.dm)));
+    for (int k = 0; k < ng_ && gOwned_ >= 0; ++k) F[gOwned_ + k] = total[k];
   }
   if (pinCell_ >= 0) {
     const int ip = phys_.pinnedComponent();
@@ -290,13 +333,22 @@ PetscErrorCode Assembler::residual(const StepContext &ctx, const PetscScalar *U,
 
 PetscErrorCode Assembler::jacobian(const StepContext &ctx, PetscReal shift, const PetscScalar *U,
                                    const PetscScalar *Udot, Mat J) {
+  if (wide_) return jacobianT<ADRealWide>(ctx, shift, U, Udot, J);
+  return jacobianT<ADReal>(ctx, shift, U, Udot, J);
+}
+
+template <class AD>
+PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, const PetscScalar *U,
+                                    const PetscScalar *Udot, Mat J) {
+  PetscCall(loadGlobals(U));
   PetscCall(PetscLogEventBegin(kGradientAD, 0, 0, 0, 0));
-  gradientDerivatives(U, ctx);
+  gradientDerivatives<AD>(U, ctx);
   PetscCall(PetscLogEventEnd(kGradientAD, 0, 0, 0, 0));
   const int qd = nq_ * dim_;
   std::fill(rowBlock_.begin(), rowBlock_.end(), 0.0);
   Block blk;
-  std::vector<ADReal> UL(nc_), UR(nc_), QL(qd), QR(qd), Fad(nc_), Udad(nc_);
+  std::vector<AD> UL(nc_), UR(nc_), QL(qd), QR(qd), Fad(nc_), Udad(nc_), GA(ng_), RG(ng_);
+  std::vector<int> pos;
   // Columns of a contribution: the cell, its neighbours (through its gradients), registered before
   // the block is zeroed.
   auto registerStencil = [&](PetscInt c) {
@@ -308,7 +360,7 @@ PetscErrorCode Assembler::jacobian(const StepContext &ctx, PetscReal shift, cons
     const size_t ns = 1 + neighbours_[c].size();
     const int nvar = (int)ns * nc_;
     const double *dq = &dQ_[dQOffset_[c]];
-    int pos[32];
+    pos.resize(ns);
     pos[0] = blk.position(c);
     for (size_t s = 1; s < ns; ++s) pos[s] = blk.position(neighbours_[c][s - 1]);
     for (int r = 0; r < nc_; ++r)
@@ -345,12 +397,12 @@ PetscErrorCode Assembler::jacobian(const StepContext &ctx, PetscReal shift, cons
       const int nvar = 2 * (nc_ + qd);
       const double *uR = cellState(U, R);
       for (int k = 0; k < nc_; ++k) {
-        UL[k] = ADReal(nvar, k, uL[k]);
-        UR[k] = ADReal(nvar, nc_ + k, uR[k]);
+        UL[k] = AD(nvar, k, uL[k]);
+        UR[k] = AD(nvar, nc_ + k, uR[k]);
       }
       for (int m = 0; m < qd; ++m) {
-        QL[m] = ADReal(nvar, 2 * nc_ + m, Q_[(size_t)L * qd + m]);
-        QR[m] = ADReal(nvar, 2 * nc_ + qd + m, Q_[(size_t)R * qd + m]);
+        QL[m] = AD(nvar, 2 * nc_ + m, Q_[(size_t)L * qd + m]);
+        QR[m] = AD(nvar, 2 * nc_ + qd + m, Q_[(size_t)R * qd + m]);
       }
       phys_.interiorFlux(f, mesh_.cells[L], mesh_.cells[R], UL.data(), UR.data(), QL.data(), QR.data(), ctx,
                          Fad.data());
@@ -367,8 +419,8 @@ PetscErrorCode Assembler::jacobian(const StepContext &ctx, PetscReal shift, cons
       chainGradients(R, 2 * nc_ + qd);
     } else {
       const int nvar = nc_ + qd;
-      for (int k = 0; k < nc_; ++k) UL[k] = ADReal(nvar, k, uL[k]);
-      for (int m = 0; m < qd; ++m) QL[m] = ADReal(nvar, nc_ + m, Q_[(size_t)L * qd + m]);
+      for (int k = 0; k < nc_; ++k) UL[k] = AD(nvar, k, uL[k]);
+      for (int m = 0; m < qd; ++m) QL[m] = AD(nvar, nc_ + m, Q_[(size_t)L * qd + m]);
       phys_.boundaryFlux(f, mesh_.cells[L], UL.data(), QL.data(), ctx, Fad.data());
       registerStencil(L);
       blk.zero();
@@ -380,16 +432,20 @@ PetscErrorCode Assembler::jacobian(const StepContext &ctx, PetscReal shift, cons
     if (R >= 0) PetscCall(insert(R, -1.0));
   }
 
-  for (PetscInt c = 0; c < mesh_.numCells; ++c) {
-    if (ownedIndex_[c] < 0) continue;
-    const int nvar = 2 * nc_ + qd;
+  // The global-coupling blocks, in the tail of rowBlock_ (see createMatrix).
+  double *cellGlobal = &rowBlock_[globalCoupling_], *globalRow = cellGlobal + ownedCells_.size() * nc_ * ng_,
+         *globalGlobal = globalRow + ownedCells_.size() * ng_ * nc_;
+  for (size_t o = 0; o < ownedCells_.size(); ++o) {
+    const PetscInt c = ownedCells_[o];
+    const int nvar = 2 * nc_ + qd + ng_, g0 = 2 * nc_ + qd;
     const double *u = cellState(U, c), *ud = &Udot[ownedIndex_[c]];
     for (int k = 0; k < nc_; ++k) {
-      UL[k] = ADReal(nvar, k, u[k]);
-      Udad[k] = ADReal(nvar, nc_ + k, ud[k]);
+      UL[k] = AD(nvar, k, u[k]);
+      Udad[k] = AD(nvar, nc_ + k, ud[k]);
     }
-    for (int m = 0; m < qd; ++m) QL[m] = ADReal(nvar, 2 * nc_ + m, Q_[(size_t)c * qd + m]);
-    phys_.cellResidual(mesh_.cells[c], UL.data(), Udad.data(), QL.data(), ctx, Fad.data());
+    for (int m = 0; m < qd; ++m) QL[m] = AD(nvar, 2 * nc_ + m, Q_[(size_t)c * qd + m]);
+    for (int k = 0; k < ng_; ++k) GA[k] = AD(nvar, g0 + k, G_[k]);
+    phys_.cellResidual(mesh_.cells[c], UL.data(), Udad.data(), QL.data(), GA.data(), ctx, Fad.data());
     blk.reset(nc_);
     registerStencil(c);
     blk.zero();
@@ -397,6 +453,21 @@ PetscErrorCode Assembler::jacobian(const StepContext &ctx, PetscReal shift, cons
       for (int j = 0; j < nc_; ++j) blk.at(r, 0, j) += Fad[r].dx(j) + shift * Fad[r].dx(nc_ + j);
     chainGradients(c, 2 * nc_);
     PetscCall(insert(c, 1.0));
+    if (!ng_) continue;
+    for (int r = 0; r < nc_; ++r)
+      for (int k = 0; k < ng_; ++k) cellGlobal[(o * nc_ + r) * ng_ + k] = Fad[r].dx(g0 + k);
+    // this cell's part of the global rows: its own unknowns and the globals
+    const int nv = nc_ + ng_;
+    for (int k = 0; k < nc_; ++k) UL[k] = AD(nv, k, u[k]);
+    for (int k = 0; k < ng_; ++k) {
+      GA[k] = AD(nv, nc_ + k, G_[k]);
+      RG[k] = 0.0;
+    }
+    phys_.cellGlobalResidual(mesh_.cells[c], UL.data(), GA.data(), ctx, RG.data());
+    for (int g = 0; g < ng_; ++g) {
+      for (int j = 0; j < nc_; ++j) globalRow[(o * ng_ + g) * nc_ + j] = RG[g].dx(j);
+      for (int l = 0; l < ng_; ++l) globalGlobal[g * ng_ + l] += RG[g].dx(nc_ + l);
+    }
   }
 
   PetscCall(PetscLogEventEnd(kFluxAD, 0, 0, 0, 0));
@@ -404,12 +475,14 @@ PetscErrorCode Assembler::jacobian(const StepContext &ctx, PetscReal shift, cons
     // The gauge row replaces the pinned component's equation.
     const int ip = phys_.pinnedComponent();
     const double *u = cellState(U, pinCell_);
-    for (int k = 0; k < nc_; ++k) UL[k] = ADReal(nc_, k, u[k]);
+    for (int k = 0; k < nc_; ++k) UL[k] = AD(nc_, k, u[k]);
     phys_.pinResidual(mesh_.cells[pinCell_], UL.data(), ctx, Fad.data());
     const std::vector<PetscInt> &st = stencil_[pinCell_];
     const size_t width = st.size() * nc_, p = std::lower_bound(st.begin(), st.end(), pinCell_) - st.begin();
     double *row = &rowBlock_[rowOffset_[pinCell_] + ip * width];
     std::fill(row, row + width, 0.0);
+    const size_t o = std::lower_bound(ownedCells_.begin(), ownedCells_.end(), pinCell_) - ownedCells_.begin();
+    std::fill(cellGlobal + (o * nc_ + ip) * ng_, cellGlobal + (o * nc_ + ip + 1) * ng_, 0.0);
     for (int j = 0; j < nc_; ++j) row[p * nc_ + j] = Fad[ip].dx(j);
   }
   // The row blocks are laid out in the matrix's COO order: one copy, no searches.
@@ -432,18 +505,44 @@ PetscErrorCode Assembler::createMatrix(Mat *J) {
   std::vector<PetscInt> I, Jc;
   I.reserve(rowBlock_.size());
   Jc.reserve(rowBlock_.size());
-  for (PetscInt c = 0; c < mesh_.numCells; ++c) {
-    if (ownedIndex_[c] < 0) continue;
+  for (PetscInt c : ownedCells_)
     for (int r = 0; r < nc_; ++r)
       for (PetscInt s : stencil_[c])
         for (int j = 0; j < nc_; ++j) {
           I.push_back(localIndex_[c] + r);
           Jc.push_back(localIndex_[s] + j);
         }
+  // The global unknowns are no local dofs but on the first rank: their entries are given in global
+  // numbering, the cells' translated to it.
+  PetscCall(ISLocalToGlobalMappingApply(l2g, (PetscInt)I.size(), I.data(), I.data()));
+  PetscCall(ISLocalToGlobalMappingApply(l2g, (PetscInt)Jc.size(), Jc.data(), Jc.data()));
+  std::vector<PetscInt> cellDofs(nc_);
+  for (PetscInt c : ownedCells_) { // the globals' columns in the cell's rows
+    for (int r = 0; r < nc_; ++r) cellDofs[r] = localIndex_[c] + r;
+    PetscCall(ISLocalToGlobalMappingApply(l2g, nc_, cellDofs.data(), cellDofs.data()));
+    for (int r = 0; r < nc_; ++r)
+      for (int k = 0; k < ng_; ++k) {
+        I.push_back(cellDofs[r]);
+        Jc.push_back(gIndex_ + k);
+      }
   }
+  for (PetscInt c : ownedCells_) { // the cell's columns in the global rows
+    for (int j = 0; j < nc_; ++j) cellDofs[j] = localIndex_[c] + j;
+    PetscCall(ISLocalToGlobalMappingApply(l2g, nc_, cellDofs.data(), cellDofs.data()));
+    for (int g = 0; g < ng_; ++g)
+      for (int j = 0; j < nc_; ++j) {
+        I.push_back(gIndex_ + g);
+        Jc.push_back(cellDofs[j]);
+      }
+  }
+  for (int g = 0; g < ng_; ++g) // each rank's part of the globals' own block; COO adds the parts
+    for (int l = 0; l < ng_; ++l) {
+      I.push_back(gIndex_ + g);
+      Jc.push_back(gIndex_ + l);
+    }
   PetscCheck(I.size() == rowBlock_.size(), PETSC_COMM_SELF, PETSC_ERR_PLIB,
              "COO pattern and row blocks differ");
-  PetscCall(MatSetPreallocationCOOLocal(*J, (PetscCount)I.size(), I.data(), Jc.data()));
+  PetscCall(MatSetPreallocationCOO(*J, (PetscCount)I.size(), I.data(), Jc.data()));
   // Assembled with explicit zeros, so that the pattern is there before the first Jacobian (coloring).
   std::vector<PetscScalar> zeros(I.size(), 0.0);
   PetscCall(MatSetValuesCOO(*J, zeros.data(), INSERT_VALUES));

@@ -59,7 +59,7 @@ PetscErrorCode WriteSnapshot(const Mesh &mesh, const Physics &physics, Assembler
     for (int k = 0; k < dim; ++k) fprintf(fp, "%s,", axes[k]);
     fprintf(fp, "volume");
     for (const FieldInfo &f : L.fields)
-      for (int k = 0; k < f.components; ++k)
+      for (int k = 0; k < f.components && !f.global(); ++k)
         f.components > 1 ? fprintf(fp, ",%s_%s", f.name.c_str(), axes[k])
                          : fprintf(fp, ",%s", f.name.c_str());
     for (const std::string &d : derived) fprintf(fp, ",%s", d.c_str());
@@ -78,13 +78,31 @@ PetscErrorCode WriteSnapshot(const Mesh &mesh, const Physics &physics, Assembler
   PetscCall(PetscViewerHDF5Open(comm, h5, FILE_MODE_WRITE, &viewer));
   PetscCall(PetscViewerPushFormat(viewer, PETSC_VIEWER_HDF5_VIZ));
   PetscCall(DMView(mesh.dm, viewer));
+  // The cell fields only: the global unknowns (series.csv has them) are no field of the mesh.
+  Vec cellState = U;
+  IS cellDofs = nullptr;
+  DM cellDM = mesh.dm;
+  if (L.globals > 0) {
+    std::vector<PetscInt> fields;
+    for (size_t f = 0; f < L.fields.size(); ++f)
+      if (!L.fields[f].global()) fields.push_back((PetscInt)f);
+    PetscCall(DMCreateSubDM(mesh.dm, (PetscInt)fields.size(), fields.data(), &cellDofs, &cellDM));
+    PetscCall(DMCreateGlobalVector(cellDM, &cellState));
+    PetscCall(VecISCopy(U, cellDofs, SCATTER_REVERSE, cellState));
+    PetscCall(PetscObjectSetName((PetscObject)cellState, "state"));
+  }
   // One snapshot per file: no time dimension (TS sets the DM's output sequence to the step number).
   PetscInt seq;
   PetscReal seqTime;
-  PetscCall(DMGetOutputSequenceNumber(mesh.dm, &seq, &seqTime));
-  PetscCall(DMSetOutputSequenceNumber(mesh.dm, -1, 0.0));
-  PetscCall(VecView(U, viewer));
-  PetscCall(DMSetOutputSequenceNumber(mesh.dm, seq, seqTime));
+  PetscCall(DMGetOutputSequenceNumber(cellDM, &seq, &seqTime));
+  PetscCall(DMSetOutputSequenceNumber(cellDM, -1, 0.0));
+  PetscCall(VecView(cellState, viewer));
+  PetscCall(DMSetOutputSequenceNumber(cellDM, seq, seqTime));
+  if (L.globals > 0) {
+    PetscCall(VecDestroy(&cellState));
+    PetscCall(ISDestroy(&cellDofs));
+    PetscCall(DMDestroy(&cellDM));
+  }
   PetscCall(PetscViewerPopFormat(viewer));
   PetscCall(PetscViewerDestroy(&viewer));
   return 0;

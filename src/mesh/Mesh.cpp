@@ -53,11 +53,77 @@ PetscErrorCode EnsureMeshFile(MPI_Comm comm, bool *fromFile) {
   return 0;
 }
 
+// Applies move(x) to the coordinates x of every local vertex (identically on every rank).
+template <class Move> PetscErrorCode MapVertices(DM dm, Move move) {
+  PetscInt dim, n;
+  Vec coords;
+  PetscScalar *x;
+  PetscCall(DMGetCoordinateDim(dm, &dim));
+  PetscCall(DMGetCoordinatesLocal(dm, &coords));
+  PetscCall(VecGetLocalSize(coords, &n));
+  PetscCall(VecGetArray(coords, &x));
+  for (PetscInt i = 0; i < n; i += dim) move(&x[i]);
+  PetscCall(VecRestoreArray(coords, &x));
+  PetscCall(DMSetCoordinatesLocal(dm, coords));
+  return 0;
+}
+
+// A vertex of the first rank that no other rank holds, to carry the global unknowns in the section: so
+// the DM's vectors, field index sets and fieldsplit see them as one more named field, stored once.
+// -1 where there is none (a mesh so small that the overlap covers all of the first rank's part).
+PetscErrorCode FindGlobalHost(DM dm, PetscInt *host) {
+  MPI_Comm comm = PetscObjectComm((PetscObject)dm);
+  PetscMPIInt rank;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  *host = -1;
+  PetscSF sf;
+  PetscInt nroots, nleaves, vStart, vEnd;
+  const PetscInt *ilocal;
+  const PetscInt *degree;
+  PetscCall(DMGetPointSF(dm, &sf));
+  PetscCall(PetscSFGetGraph(sf, &nroots, &nleaves, &ilocal, NULL));
+  PetscCall(DMPlexGetDepthStratum(dm, 0, &vStart, &vEnd));
+  if (nroots >= 0) { // a distributed mesh: points shared with other ranks are roots with leaves, or leaves
+    PetscCall(PetscSFComputeDegreeBegin(sf, &degree));
+    PetscCall(PetscSFComputeDegreeEnd(sf, &degree));
+  }
+  if (rank == 0) {
+    PetscInt pStart, pEnd;
+    PetscCall(DMPlexGetChart(dm, &pStart, &pEnd));
+    std::vector<char> shared(pEnd, 0); // leaves are any points of the chart, not only vertices
+    for (PetscInt i = 0; i < nleaves; ++i) shared[ilocal ? ilocal[i] : i] = 1;
+    for (PetscInt v = vStart; v < vEnd && *host < 0; ++v)
+      if (!shared[v] && (nroots < 0 || degree[v] == 0)) *host = v;
+  }
+  return 0;
+}
+
+// Rotation of every vertex about the origin in the (x, y) plane, for tests of a mesh whose lines are not
+// the coordinate axes (gravity off the mesh axes); the bounding box is taken again afterwards.
+PetscErrorCode RotateMesh(DM dm, double degrees, Mesh *mesh) {
+  if (degrees == 0) return 0;
+  const double a = degrees * M_PI / 180, c = std::cos(a), s = std::sin(a);
+  mesh->rotation = a;
+  const int dim = mesh->dim;
+  PetscCall(MapVertices(dm, [c, s](PetscScalar *x) {
+    const double x0 = x[0], y0 = x[1];
+    x[0] = c * x0 - s * y0;
+    x[1] = s * x0 + c * y0;
+  }));
+  PetscReal lo[3], hi[3];
+  PetscCall(DMGetBoundingBox(dm, lo, hi));
+  for (int k = 0; k < dim; ++k) {
+    mesh->lower[k] = lo[k];
+    mesh->upper[k] = hi[k];
+  }
+  return 0;
+}
+
 // Deterministic sinusoidal distortion of interior vertices (boundary vertices stay), for
 // verification on non-orthogonal meshes. Applied after distribution; identical on every rank.
 PetscErrorCode DistortMesh(DM dm, double amplitude, const double *lo, const double *hi) {
   if (amplitude == 0) return 0;
-  PetscInt dim, n, nglobal, cStart, cEnd;
+  PetscInt dim, nglobal, cStart, cEnd;
   PetscCall(DMGetDimension(dm, &dim));
   PetscCall(DMPlexGetHeightStratum(dm, 0, &cStart, &cEnd));
   // mean cell size from the global cell count
@@ -66,18 +132,11 @@ PetscErrorCode DistortMesh(DM dm, double amplitude, const double *lo, const doub
   double volume = 1;
   for (int k = 0; k < dim; ++k) volume *= hi[k] - lo[k];
   const double h = std::pow(volume / (double)nglobal, 1.0 / dim);
-  Vec coords;
-  PetscScalar *x;
-  PetscCall(DMGetCoordinatesLocal(dm, &coords));
-  PetscCall(VecGetLocalSize(coords, &n));
-  PetscCall(VecGetArray(coords, &x));
-  for (PetscInt i = 0; i < n; i += dim) {
+  PetscCall(MapVertices(dm, [&](PetscScalar *x) {
     double s = 1;
-    for (int k = 0; k < dim; ++k) s *= std::sin(2 * M_PI * (x[i + k] - lo[k]) / (hi[k] - lo[k]));
-    for (int k = 0; k < dim; ++k) x[i + k] += amplitude * h * s * (k % 2 ? -1.0 : 1.0);
-  }
-  PetscCall(VecRestoreArray(coords, &x));
-  PetscCall(DMSetCoordinatesLocal(dm, coords));
+    for (int k = 0; k < dim; ++k) s *= std::sin(2 * M_PI * (x[k] - lo[k]) / (hi[k] - lo[k]));
+    for (int k = 0; k < dim; ++k) x[k] += amplitude * h * s * (k % 2 ? -1.0 : 1.0);
+  }));
   return 0;
 }
 
@@ -180,13 +239,25 @@ PetscErrorCode CreateMesh(MPI_Comm comm, Mesh *mesh) {
       mesh->upper[k] = hi[k];
     }
   }
-  PetscReal distortion = 0;
+  PetscReal distortion = 0, rotation = 0;
   PetscOptionsBegin(comm, NULL, "Mesh", "holdfast");
   PetscCall(PetscOptionsReal("-holdfast_mesh_distortion",
                              "Sinusoidal distortion of interior vertices, in mean cell sizes [-]", NULL,
                              distortion, &distortion, NULL));
+  PetscCall(PetscOptionsReal("-holdfast_mesh_rotation",
+                             "Rotation of the mesh about the origin in the (x, y) plane, counter-clockwise, "
+                             "after any distortion [degrees]",
+                             NULL, rotation, &rotation, NULL));
   PetscOptionsEnd();
+  PetscCheck(std::isfinite(distortion) && std::isfinite(rotation), comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-holdfast_mesh_distortion and -holdfast_mesh_rotation must be finite");
   PetscCall(DistortMesh(dm, distortion, mesh->lower, mesh->upper));
+  struct {
+    double lower[3], upper[3];
+  } box; // the box before the rotation, whose sides name the regions of a box mesh
+  std::copy(mesh->lower, mesh->lower + 3, box.lower);
+  std::copy(mesh->upper, mesh->upper + 3, box.upper);
+  PetscCall(RotateMesh(dm, rotation, mesh));
   PetscCall(DMViewFromOptions(dm, NULL, "-holdfast_dm_view"));
 
   // Ownership and levels.
@@ -290,8 +361,13 @@ PetscErrorCode CreateMesh(MPI_Comm comm, Mesh *mesh) {
           PetscCall(DMLabelGetValue(labels[r], f, &v));
           if (v >= 0) g.region = (int)r;
         }
-      } else
-        PetscCall(BoxRegion(g.x, mesh->lower, mesh->upper, (int)dim, &g.region));
+      } else { // the sides of the box as it was built, before any -holdfast_mesh_rotation
+        double x[3] = {g.x[0], g.x[1], g.x[2]};
+        const double c = std::cos(mesh->rotation), s = std::sin(mesh->rotation);
+        x[0] = c * g.x[0] + s * g.x[1];
+        x[1] = -s * g.x[0] + c * g.x[1];
+        PetscCall(BoxRegion(x, box.lower, box.upper, (int)dim, &g.region));
+      }
       if (g.region < 0 && !unnamed) {
         unnamed = 1;
         for (int k = 0; k < 3; ++k) unnamedAt[k] = g.x[k];
@@ -320,6 +396,7 @@ PetscErrorCode CreateMesh(MPI_Comm comm, Mesh *mesh) {
       cg.sumAreaOverDist += g.area / (g.right >= 0 ? dist : 2 * dist);
     }
   }
+  PetscCall(FindGlobalHost(dm, &mesh->globalHost));
   return 0;
 }
 

@@ -1,4 +1,5 @@
 #include "holdfast/SimpleSolver.hpp"
+#include "holdfast/FieldSets.hpp"
 #include <algorithm>
 #include <string>
 
@@ -79,9 +80,11 @@ PetscErrorCode SimpleSolver::readOptions(MPI_Comm comm) {
 }
 
 PetscErrorCode SimpleSolver::attach(SNES snes) {
-  PetscCheck(layout_.indexOf("velocity") >= 0 && layout_.indexOf("pressure") >= 0,
+  PetscCheck(layout_.find(FieldRole::Velocity) >= 0 && layout_.find(FieldRole::Pressure) >= 0,
              PetscObjectComm((PetscObject)snes), PETSC_ERR_ARG_WRONG,
              "-holdfast_driver simple needs a velocity and a pressure field");
+  PetscCheck(layout_.globals == 0, PetscObjectComm((PetscObject)snes), PETSC_ERR_SUP,
+             "-holdfast_driver simple solves no global unknowns (such as -flow_pressure_level mean)");
   PetscCall(SNESSetType(snes, SNESSHELL));
   PetscCall(SNESShellSetContext(snes, this));
   PetscCall(SNESShellSetSolve(snes, Solve));
@@ -98,12 +101,13 @@ PetscErrorCode SimpleSolver::setUp(SNES snes) {
   PetscCall(DMCreateFieldIS(dm, &nf, &names, &fields));
   for (PetscInt f = 0; f < nf; ++f) {
     const std::string name = names[f];
-    if (name == "velocity")
+    if ((int)f == layout_.find(FieldRole::Velocity))
       isU_ = fields[f];
-    else if (name == "pressure")
+    else if ((int)f == layout_.find(FieldRole::Pressure))
       isP_ = fields[f];
     else {
       isC_.push_back(fields[f]);
+      fieldC_.push_back((int)f);
       kspC_.push_back(nullptr);
       // Transport is convection-dominated: block Jacobi/ILU rather than AMG.
       PetscCall(CreateSubSolver(comm, "simple_" + name + "_", PCBJACOBI, 1e-3, &kspC_.back()));
@@ -191,16 +195,9 @@ PetscErrorCode SimpleSolver::pressureStep(Vec X, Vec F, PetscBool *ok) {
   return 0;
 }
 
-PetscErrorCode SimpleSolver::clip(Vec X) {
-  if (bounds_.empty()) return 0;
-  PetscInt n;
-  PetscScalar *x;
-  PetscCall(VecGetLocalSize(X, &n));
-  PetscCall(VecGetArray(X, &x));
-  for (PetscInt c = 0; c < n; c += layout_.components)
-    for (const auto &b : bounds_)
-      x[c + b.component] = std::min(b.upper, std::max(b.lower, x[c + b.component]));
-  PetscCall(VecRestoreArray(X, &x));
+PetscErrorCode SimpleSolver::clip(Vec X, size_t i) {
+  const FieldInfo &info = layout_.fields[fieldC_[i]];
+  if (info.bounded()) PetscCall(ClipField(X, isC_[i], info.lower, info.upper));
   return 0;
 }
 
@@ -255,7 +252,7 @@ PetscErrorCode SimpleSolver::Solve(SNES snes, Vec X) {
       PetscCall(NegatedPart(F, s->isC_[i], s->bc_[i]));
       PetscCall(s->subSolve(s->kspC_[i], s->Jc_[i], s->bc_[i], s->dc_[i], &ok));
       PetscCall(AddToPart(X, s->isC_[i], 1.0, s->dc_[i]));
-      PetscCall(s->clip(X));
+      PetscCall(s->clip(X, i));
     }
   }
   PetscCall(SNESSetConvergedReason(snes, reason));

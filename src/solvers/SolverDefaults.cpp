@@ -22,12 +22,47 @@ PetscErrorCode SetSolverDefaults(const Layout &layout) {
   // free surface once the step passes ~2e-4 s (column collapse, 30x18); l1-scaled Jacobi does not.
   // The SIMPLE driver's pressure correction is the same kind of operator.
   const char *l1 = "l1scaled-Jacobi";
-  PetscCall(SetDefault("-fieldsplit_pressure_pc_hypre_boomeramg_relax_type_all", l1));
-  PetscCall(SetDefault("-simple_pressure_pc_hypre_boomeramg_relax_type_all", l1));
+  const int ip = layout.find(FieldRole::Pressure);
+  if (ip < 0) return 0; // no saddle point: PETSc's defaults
   PetscBool pcSet;
   PetscCall(PetscOptionsHasName(NULL, NULL, "-pc_type", &pcSet));
-  const int ip = layout.indexOf("pressure");
-  if (pcSet || ip < 0) return 0; // the user's choice, or no saddle point: PETSc's defaults
+  // With global unknowns (fields after the cell fields), an outer Schur split puts them in a block of
+  // their own, with the SIMPLE-like approximation of their Schur complement (a small dense matrix, LU);
+  // the cell fields' split below is then nested, under the prefix -fieldsplit_0_.
+  std::string cellFields, globalFields, pre = "-";
+  int ncell = 0, nglobal = 0, lastGlobal = -1;
+  for (size_t f = 0; f < layout.fields.size(); ++f) {
+    std::string &list = layout.fields[f].global() ? globalFields : cellFields;
+    list += (list.empty() ? "" : ",") + std::to_string(f);
+    if (layout.fields[f].global()) {
+      ++nglobal;
+      lastGlobal = (int)f;
+    } else
+      ++ncell;
+  }
+  if (nglobal > 0) {
+    if (pcSet) return 0; // the user's choice
+    PetscCall(SetDefault("-pc_type", "fieldsplit"));
+    PetscCall(SetDefault("-pc_fieldsplit_type", "schur"));
+    PetscCall(SetDefault("-pc_fieldsplit_schur_fact_type", "full"));
+    PetscCall(SetDefault("-pc_fieldsplit_schur_precondition", "selfp"));
+    PetscCall(SetDefault("-pc_fieldsplit_0_fields", cellFields.c_str()));
+    PetscCall(SetDefault("-pc_fieldsplit_1_fields", globalFields.c_str()));
+    PetscCall(SetDefault("-fieldsplit_0_ksp_type", "preonly"));
+    const std::string g = "-fieldsplit_" + (nglobal == 1 ? layout.fields[lastGlobal].name : "1") + "_";
+    PetscCall(SetDefault((g + "ksp_type").c_str(), "preonly"));
+    PetscCall(SetDefault((g + "pc_type").c_str(), "lu"));
+    pre = "-fieldsplit_0_";
+    pcSet = PETSC_FALSE;
+  }
+  const std::string pm = pre + "fieldsplit_" + layout.fields[ip].name + "_";
+  PetscCall(SetDefault((pm + "pc_hypre_boomeramg_relax_type_all").c_str(), l1));
+  // A multiplier's constraint (the mean pressure level) leaves the cell block singular without it, and
+  // BoomerAMG's direct coarsest solve of a singular operator returns garbage that stalls the outer Krylov
+  // solve (no reduction in 300 iterations on the cavity); smoothing there instead converges in ~22.
+  if (nglobal > 0) PetscCall(SetDefault((pm + "pc_hypre_boomeramg_relax_type_coarse").c_str(), l1));
+  PetscCall(SetDefault("-simple_pressure_pc_hypre_boomeramg_relax_type_all", l1));
+  if (pcSet) return 0; // the user's choice
   // Velocity-pressure Schur complement with the SIMPLE approximation A11 - A10 diag(A00)^-1 A01
   // (selfp), both blocks on BoomerAMG. With a free surface the water fraction joins the velocity
   // block, so the pressure Schur complement stays the only saddle-point split.
@@ -35,27 +70,27 @@ PetscErrorCode SetSolverDefaults(const Layout &layout) {
   // pressure columns A01: selfp builds S from the assembled A01, so S carries that coupling too.
   // Granular dam 60x20, 100 steps of 1e-3 s: Krylov 6506 (lower), 5818 (full), 5816 (upper) at equal
   // wall time, so the cheaper lower factorisation stays.
-  PetscCall(SetDefault("-pc_type", "fieldsplit"));
-  PetscCall(SetDefault("-pc_fieldsplit_type", "schur"));
-  PetscCall(SetDefault("-pc_fieldsplit_schur_fact_type", "lower"));
-  PetscCall(SetDefault("-pc_fieldsplit_schur_precondition", "selfp"));
-  // Two splits: pressure, and every other field together ("velocity" alone keeps its name, a
-  // group of fields is split "0"). A split of one field keeps the field's name: -fieldsplit_pressure_.
+  PetscCall(SetDefault((pre + "pc_type").c_str(), "fieldsplit"));
+  PetscCall(SetDefault((pre + "pc_fieldsplit_type").c_str(), "schur"));
+  PetscCall(SetDefault((pre + "pc_fieldsplit_schur_fact_type").c_str(), "lower"));
+  PetscCall(SetDefault((pre + "pc_fieldsplit_schur_precondition").c_str(), "selfp"));
+  // Two splits: the pressure, and every other cell field together (a single velocity field keeps its
+  // name, a group of fields is split "0"). A split of one field keeps the field's name: -fieldsplit_<name>_.
   std::string others;
   for (size_t f = 0; f < layout.fields.size(); ++f)
-    if ((int)f != ip) others += (others.empty() ? "" : ",") + std::to_string(f);
-  const bool grouped = layout.fields.size() > 2;
+    if ((int)f != ip && !layout.fields[f].global()) others += (others.empty() ? "" : ",") + std::to_string(f);
+  const bool grouped = ncell > 2;
   if (grouped) {
-    PetscCall(SetDefault("-pc_fieldsplit_0_fields", others.c_str()));
-    PetscCall(SetDefault("-pc_fieldsplit_1_fields", std::to_string(ip).c_str()));
+    PetscCall(SetDefault((pre + "pc_fieldsplit_0_fields").c_str(), others.c_str()));
+    PetscCall(SetDefault((pre + "pc_fieldsplit_1_fields").c_str(), std::to_string(ip).c_str()));
   }
   const std::string m =
-      grouped ? "-fieldsplit_0_" : "-fieldsplit_" + layout.fields[ip == 0 ? 1 : 0].name + "_";
+      pre + (grouped ? "fieldsplit_0_" : "fieldsplit_" + layout.fields[ip == 0 ? 1 : 0].name + "_");
   PetscCall(SetDefault((m + "ksp_type").c_str(), "preonly"));
   // AMG for a vector Laplacian-like block; block Jacobi/ILU once transported fractions join it.
   PetscCall(SetDefault((m + "pc_type").c_str(), grouped ? "bjacobi" : "hypre"));
-  PetscCall(SetDefault("-fieldsplit_pressure_ksp_type", "preonly"));
-  PetscCall(SetDefault("-fieldsplit_pressure_pc_type", "hypre"));
+  PetscCall(SetDefault((pm + "ksp_type").c_str(), "preonly"));
+  PetscCall(SetDefault((pm + "pc_type").c_str(), "hypre"));
   return 0;
 }
 

@@ -66,6 +66,16 @@ bad = [
      r"needs 0 < -granular_mc_initial"),
     ("negative added mass", ["-porous_formulation", "f1", "-porous_zone0_box", "0,0.5,0,0.5",
                              "-porous_zone0_added_mass", "-1"], r"added_mass must be >= 0"),
+    ("mean pressure level beside an outlet", ["-bc_right_type", "outlet", "-flow_pressure_level", "mean"],
+     r"an outlet already fixes the pressure level"),
+    ("boundary pressure level without an outlet", ["-flow_pressure_level", "boundary"], r"no outlet"),
+    ("gravity with a missing component", ["-flow_gravity", "1"], r"-flow_gravity needs 2 components"),
+    ("non-finite gravity", ["-flow_gravity", "0,nan"], r"-flow_gravity must be finite"),
+    ("water level without gravity", ["-holdfast_physics", "free-surface", "-flow_gravity", "0,0", "-ic_water_level",
+                                     "0.5"], r"-flow_gravity is zero"),
+    ("hydrostatic boxes under oblique gravity", ["-holdfast_physics", "free-surface", "-flow_gravity", "1,-9",
+                                                 "-ic_water_box", "0,0.5,0,0.5"], r"give the initial water by"),
+    ("non-finite mesh rotation", ["-holdfast_mesh_rotation", "inf"], r"must be finite"),
 ]
 for name, args, pattern in bad:
     out = "bad_" + re.sub(r"\W", "_", name)

@@ -18,6 +18,13 @@ std::unique_ptr<Simulation> Scene(const std::string &options, bool run, MPI_Comm
   return sim;
 }
 
+int FieldOffset(const Simulation &sim, const std::string &field) {
+  const Layout &L = const_cast<Simulation &>(sim).physics().layout();
+  const int f = L.indexOf(field);
+  if (f < 0) throw std::runtime_error("the scene has no field " + field);
+  return L.fields[f].offset;
+}
+
 double Order(double coarse, double fine, double ratio) {
   return std::log(coarse / fine) / std::log(ratio);
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Test support: run a scene given as an options string, on any communicator.
 #include "holdfast/Simulation.hpp"
+#include <stdexcept>
 #include <memory>
 #include <string>
 #include <vector>
@@ -10,6 +11,10 @@ namespace holdfast::test {
 // Replaces the options database with `options` and sets the scene up (and runs it when `run`).
 std::unique_ptr<Simulation> Scene(const std::string &options, bool run = true,
                                   MPI_Comm comm = PETSC_COMM_WORLD);
+
+// Offset of a named field's first component within a cell's block of unknowns (throws when the scene
+// has no such field), so that tests read fields by name: u[ownedIndex(c) + FieldOffset(sim, "pressure")].
+int FieldOffset(const Simulation &sim, const std::string &field);
 
 // Observed order of convergence from errors on meshes refined by `ratio`.
 double Order(double coarse, double fine, double ratio = 2.0);

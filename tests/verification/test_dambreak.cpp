@@ -11,9 +11,13 @@ const std::string kColumn =
     "-holdfast_physics free-surface -dm_plex_box_faces 30,18 -dm_plex_box_upper 0.285,0.171 "
     "-ic_water_box 0,0.057,0,0.114 -snes_rtol 1e-10 -snes_atol 1e-10 ";
 
-std::vector<std::vector<double>> Series(const std::string &dir) {
-  std::vector<std::string> names;
-  return test::ReadTable(dir + "/series.csv", &names);
+// A series.csv column over all rows.
+std::vector<double> Column(const std::string &dir, const std::string &name) {
+  const test::Table t = test::LoadTable(dir + "/series.csv");
+  const size_t col = t.column(name);
+  std::vector<double> v;
+  for (const auto &r : t.rows) v.push_back(r.at(col));
+  return v;
 }
 
 } // namespace
@@ -21,29 +25,30 @@ std::vector<std::vector<double>> Series(const std::string &dir) {
 TEST(DamBreak, ConservesWaterKeepsBoundsAndAdvances) {
   auto sim = test::Scene(kColumn + "-holdfast_dt 1e-4 -holdfast_cfl_max 1 -holdfast_time_end 0.1 "
                                    "-holdfast_output out/test_dambreak");
-  // columns: step,time,dt,newton,krylov,rejected,wall,KE,max_speed,water,air,min_water,max_water,front
-  auto rows = Series("out/test_dambreak");
-  ASSERT_GT(rows.size(), 10u);
-  const double v0 = rows[0][9];
+  const std::string out = "out/test_dambreak";
+  const std::vector<double> water = Column(out, "water_volume_m3"), minWater = Column(out, "min_water"),
+                            maxWater = Column(out, "max_water"), fronts = Column(out, "front_m");
+  ASSERT_GT(water.size(), 10u);
+  const double v0 = water[0];
   double worstStep = 0, minc = 1, maxc = 0;
-  for (size_t i = 1; i < rows.size(); ++i) {
-    worstStep = std::max(worstStep, std::fabs(rows[i][9] - rows[i - 1][9]) / v0);
-    minc = std::min(minc, rows[i][11]);
-    maxc = std::max(maxc, rows[i][12]);
+  for (size_t i = 1; i < water.size(); ++i) {
+    worstStep = std::max(worstStep, std::fabs(water[i] - water[i - 1]) / v0);
+    minc = std::min(minc, minWater[i]);
+    maxc = std::max(maxc, maxWater[i]);
   }
-  const double front = rows.back()[13];
+  const double front = fronts.back();
   PetscPrintf(PETSC_COMM_WORLD,
               "dam break: %zu steps, worst water-volume change per step %.2e, c in [%.2e, %.6f], "
               "front at t = 0.1 s: %.4f m = %.2f a\n",
-              rows.size() - 1, worstStep, minc, maxc, front, front / 0.057);
+              water.size() - 1, worstStep, minc, maxc, front, front / 0.057);
   EXPECT_LT(worstStep, 1e-10);
-  EXPECT_LT(std::fabs(rows.back()[9] - v0) / v0, 1e-10);
+  EXPECT_LT(std::fabs(water.back() - v0) / v0, 1e-10);
   EXPECT_GE(minc, -1e-15);
   EXPECT_LE(maxc, 1.0 + 1e-15);
   // The front has left the column (x = a) and not yet reached the far wall (5a).
   EXPECT_GT(front, 1.5 * 0.057);
   EXPECT_LT(front, 5 * 0.057);
-  for (size_t i = 1; i < rows.size(); ++i) EXPECT_GE(rows[i][13], rows[i - 1][13] - 1e-12) << "front receded";
+  for (size_t i = 1; i < fronts.size(); ++i) EXPECT_GE(fronts[i], fronts[i - 1] - 1e-12) << "front receded";
 }
 
 TEST(DamBreak, TwoRanksAgreeWithOne) {

@@ -1,9 +1,10 @@
 // Rigid-perfectly-plastic soil in air (thesis ch. 3), criteria of the ch. 3 digest section 5 / issue 5:
 //  3. the realistic-scale dam (4 x 2 m, rho = 1850 kg/m^3, phi = 25 degrees, m_c = 1e5 s) WITHOUT the
 //     thesis' density ramp: every one of the first 100 steps of dt = 1e-4 s converges, the base gauge
-//     pressure starts at rho g h = 36297 Pa +- 0.5 %, the soil area stays 8 m^2 +- 0.5 %;
-//  2. (start of) the Bui et al. collapse at 10x the thesis' step: soil area conserved to 0.5 %, the soil
-//     fraction bounded in [0, 1] to 1e-6.
+//     pressure starts at rho g h = 36297 Pa, the soil area stays 8 m^2 (to round-off: nothing leaves);
+//  2. (start of) the Bui et al. collapse at 10x the thesis' step: soil area conserved to round-off, the
+//     soil fraction bounded in [0, 1] to 1e-6.
+// Newton counts are printed, not asserted: they are performance figures (scripts/benchmark, the sweeps).
 // On coarse meshes (the thesis' L/300 runs are benchmarks, not tests).
 #include "../support/Scene.hpp"
 #include <gtest/gtest.h>
@@ -25,10 +26,11 @@ TEST(Granular, RealisticScaleWithoutDensityRamp) {
     double local = 0, base;
     Mesh &mesh = sim->mesh();
     const PetscScalar *u;
+    const int ip = test::FieldOffset(*sim, "pressure");
     VecGetArrayRead(sim->solution(), &u);
     for (PetscInt c = 0; c < mesh.numCells; ++c) {
       const PetscInt o = sim->assembler().ownedIndex(c);
-      if (o >= 0 && mesh.cells[c].x[0] < 0.2 && mesh.cells[c].x[1] < dy) local = u[o + 2] + rho * g * dy / 2;
+      if (o >= 0 && mesh.cells[c].x[0] < 0.2 && mesh.cells[c].x[1] < dy) local = u[o + ip] + rho * g * dy / 2;
     }
     VecRestoreArrayRead(sim->solution(), &u);
     MPI_Allreduce(&local, &base, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
@@ -44,17 +46,17 @@ TEST(Granular, RealisticScaleWithoutDensityRamp) {
       PETSC_COMM_WORLD,
       "4 x 2 m dam, no density ramp: %g steps, %g rejected, at most %g Newton iterations per step; base "
       "gauge pressure at the wall %.1f Pa initially (rho g h = 36297 Pa), %.1f Pa at 0.01 s; soil area "
-      "%.6f m^2\n",
+      "%.12g m^2\n",
       steps, rejected, newtonMax, base0, base, area);
   EXPECT_EQ(steps, 100);
   EXPECT_EQ(rejected, 0);
-  EXPECT_LE(newtonMax, 40); // the first step from rest takes 31, the others 3-4
-  EXPECT_LT(std::fabs(base0 - 36297) / 36297, 5e-3);
-  // Once solved, part of the weight hangs on the no-slip wall (a stiff regularised soil carries shear):
-  // the base pressure at the wall drops, but stays of the hydrostatic order.
-  EXPECT_GT(base, 0.7 * 36297);
+  // The hydrostatic start from the soil box (a check of the initial state, rho g h exactly).
+  EXPECT_LT(std::fabs(base0 - 36297) / 36297, 1e-12);
+  // Once solved, part of the weight hangs on the no-slip wall (a stiff regularised soil carries shear),
+  // which can only unload the base: below rho g h. (No reference fixes how much: 0.83 rho g h measured.)
   EXPECT_LT(base, 36297);
-  EXPECT_LT(std::fabs(area - 8) / 8, 5e-3);
+  // Nothing leaves in 0.01 s: the soil area is conserved to round-off (0 change to 12 digits measured).
+  EXPECT_LT(std::fabs(area - 8) / 8, 1e-10);
 }
 
 TEST(Granular, BuiCollapseAtTenTimesTheThesisStep) {
@@ -69,10 +71,10 @@ TEST(Granular, BuiCollapseAtTenTimesTheThesisStep) {
   const double front = test::SeriesValue(out, "front_m");
   PetscPrintf(
       PETSC_COMM_WORLD,
-      "Bui collapse to 0.1 s at dt 1e-3 s: soil area %.6f -> %.6f m^2, soil fraction in [%.2e, 1 + %.2e], "
+      "Bui collapse to 0.1 s at dt 1e-3 s: soil area %.12g -> %.12g m^2, soil fraction in [%.2e, 1 + %.2e], "
       "front at %.3f m\n",
       area0, area, lo, hi - 1, front);
-  EXPECT_LT(std::fabs(area - area0) / area0, 5e-3);
+  EXPECT_LT(std::fabs(area - area0) / area0, 1e-10); // 0 change to 12 digits measured
   EXPECT_GT(lo, -1e-6);
   EXPECT_LT(hi, 1 + 1e-6);
   EXPECT_GT(front, 0.2); // the column has started to spread
@@ -94,7 +96,6 @@ TEST(Granular, ContinuationInMcRunsTenTimesTheThesisStep) {
               steps, rejected, newtonMax);
   EXPECT_EQ(steps, 50);
   EXPECT_EQ(rejected, 0);
-  EXPECT_LE(newtonMax, 15);
 }
 
 TEST(Granular, EllipticSolidVelocityRemovesTheSurfaceStrain) {

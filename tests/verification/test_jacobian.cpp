@@ -135,3 +135,33 @@ TEST(Jacobian, GranularSoil) {
     EXPECT_LT(e, 1e-6) << regime;
   }
 }
+
+TEST(Jacobian, GranularSoil3DWithEllipticSolidVelocity) {
+  // The 3D soil with the displacement carried by the elliptic solid velocity: 11 unknowns a cell, 94
+  // derivatives a face, more than ADReal holds, so the Jacobian comes from ADRealWide. (The regime of the
+  // first 2D case above.)
+  auto sim =
+      test::Scene("-holdfast_physics granular -dm_plex_dim 3 -dm_plex_box_faces 5,3,4 "
+                  "-dm_plex_box_upper 0.6,0.2,0.2 -ic_soil_box 0,0.2,0,0.2,0,0.1 -ic_velocity 0.05,0.01,0.02 "
+                  "-vof_scheme upwind -vof_interpolation arctan -vof_interpolation_steepness 25 "
+                  "-vof_interpolation_shift -0.45 -granular_friction_angle 19.8 -granular_cohesion 10 "
+                  "-bc_top_type outlet -holdfast_dt 1e-4 -holdfast_time_end 2e-4 -holdfast_output "
+                  "out/test_jacobian -pc_type lu -pc_factor_mat_solver_type mumps -granular_mc 1e-2 "
+                  "-granular_strain_rate_floor 1e-2 -granular_displacement -granular_displacement_velocity "
+                  "elliptic -granular_displacement_form advective");
+  EXPECT_EQ(sim->physics().layout().components, 11);
+  const double e = DirectionalError(*sim);
+  PetscPrintf(PETSC_COMM_WORLD, "granular 3D, elliptic solid velocity: relative error %g\n", e);
+  EXPECT_LT(e, 1e-6);
+}
+
+TEST(Jacobian, MeanPressureLevelGlobalRowAndColumn) {
+  // The multiplier of -flow_pressure_level mean: its column in every continuity row and its dense row.
+  for (const std::string &scene : {kCavity + "-flow_convection quick", kColumn + "-vof_scheme upwind"}) {
+    auto sim = test::Scene(scene + " -flow_pressure_level mean -pc_factor_mat_solver_type mumps");
+    EXPECT_EQ(sim->physics().layout().globals, 1);
+    const double e = DirectionalError(*sim);
+    PetscPrintf(PETSC_COMM_WORLD, "mean pressure level: relative error %g\n", e);
+    EXPECT_LT(e, 1e-7);
+  }
+}

@@ -15,7 +15,8 @@ Errors Run(const std::string &options, double time) {
   auto sim = test::Scene(options);
   std::vector<double> e;
   sim->errors(time, &e);
-  return {e[0], e[1]};
+  const Layout &L = sim->physics().layout();
+  return {e.at(L.indexOf("velocity")), e.at(L.indexOf("pressure"))};
 }
 
 // Errors on three refinements and the orders between the two finest.

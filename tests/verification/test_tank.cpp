@@ -3,6 +3,8 @@
 // the water fraction unchanged to 1e-12.
 #include "../support/Scene.hpp"
 #include <gtest/gtest.h>
+#include <cmath>
+#include <cstdio>
 
 using namespace holdfast;
 
@@ -38,15 +40,17 @@ TEST(Tank, StaysAtRestHydrostatically) {
   MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MINLOC, PETSC_COMM_WORLD);
   yPin = localMin[1];
   MPI_Bcast(&yPin, 1, MPI_DOUBLE, out.r, PETSC_COMM_WORLD);
+  const int iv = test::FieldOffset(*sim, "velocity"), ip = test::FieldOffset(*sim, "pressure"),
+            iw = test::FieldOffset(*sim, "water");
   for (PetscInt c = 0; c < mesh.numCells; ++c) {
     const PetscInt o = as.ownedIndex(c);
     if (o < 0) continue;
     const double y = mesh.cells[c].x[1];
     const double pe = exact(y) - exact(yPin);
     pmax = std::max(pmax, std::fabs(pe));
-    dev = std::max(dev, std::fabs(u[o + 2] - pe));
-    vmax = std::max(vmax, std::hypot(u[o], u[o + 1]));
-    dc = std::max(dc, std::fabs(u[o + 3] - (y < h ? 1.0 : 0.0)));
+    dev = std::max(dev, std::fabs(u[o + ip] - pe));
+    vmax = std::max(vmax, std::hypot(u[o + iv], u[o + iv + 1]));
+    dc = std::max(dc, std::fabs(u[o + iw] - (y < h ? 1.0 : 0.0)));
   }
   VecRestoreArrayRead(sim->solution(), &u);
   double loc[4] = {pmax, dev, vmax, dc}, glob[4];
@@ -83,4 +87,46 @@ TEST(Tank, HydrostaticSideOutletKeepsAirAtRest) {
               hydrostatic, uniform);
   EXPECT_LT(hydrostatic, 1e-8);
   EXPECT_GT(uniform, 0.1);
+}
+
+// Gravity in any direction (issue 12, item 5): the tank above with mesh and gravity both turned 10 degrees
+// off the coordinate axes, the water given by its level against gravity. Nothing in the discretisation
+// may prefer an axis, so it stays at rest as the upright tank does (max |v| < 1e-8 m/s over 1 s) and its
+// water volume is the upright tank's, 0.5 m^2, to round-off.
+TEST(Tank, RestsWithGravityOffTheCoordinateAxes) {
+  const double a = 10 * M_PI / 180;
+  char gravity[96];
+  std::snprintf(gravity, sizeof gravity, "%.17g,%.17g", 9.81 * std::sin(a), -9.81 * std::cos(a));
+  const std::string out = "out/test_tank_rotated";
+  test::Scene("-holdfast_physics free-surface -dm_plex_box_faces 20,20 -holdfast_mesh_rotation 10 "
+              "-flow_gravity " +
+              std::string(gravity) +
+              " -ic_water_level 0.5 -holdfast_dt 1e-2 -holdfast_time_end 1 -holdfast_output " + out +
+              " -ic_hydrostatic 0 -snes_atol 1e-11 -snes_rtol 1e-14 -ksp_type preonly -pc_type lu "
+              "-pc_factor_mat_solver_type mumps");
+  const test::Table s = test::LoadTable(out + "/series.csv");
+  const double vmax = s.max("max_speed_m_s"), water = s.rows.back().at(s.column("water_volume_m3"));
+  PetscPrintf(PETSC_COMM_WORLD, "tank turned 10 degrees: max|v| %.3e m/s, water volume %.15g m^2\n", vmax,
+              water);
+  EXPECT_LT(vmax, 1e-8);
+  EXPECT_NEAR(water, 0.5, 1e-12);
+  EXPECT_EQ(test::SeriesValue(out, "step"), 100);
+}
+
+// One fluid under gravity 10 degrees off the mesh lines: the balanced face difference
+// p_R - p_L + rho (Phi_R - Phi_L) of the discrete hydrostatic field is zero on every face, walls included,
+// so the fluid stays at rest (max |v| < 1e-8 m/s over 1 s) from a zero pressure.
+TEST(Tank, OneFluidRestsUnderObliqueGravity) {
+  const double a = 10 * M_PI / 180;
+  char gravity[96];
+  std::snprintf(gravity, sizeof gravity, "%.17g,%.17g", 9.81 * std::sin(a), -9.81 * std::cos(a));
+  const std::string out = "out/test_tank_oblique";
+  test::Scene(
+      "-holdfast_physics navier-stokes -flow_density 1000 -flow_viscosity 1e-3 -dm_plex_box_faces 16,16 "
+      "-flow_gravity " +
+      std::string(gravity) + " -holdfast_dt 1e-2 -holdfast_time_end 1 -holdfast_output " + out +
+      " -snes_atol 1e-11 -snes_rtol 1e-14 -ksp_type preonly -pc_type lu -pc_factor_mat_solver_type mumps");
+  const double vmax = test::LoadTable(out + "/series.csv").max("max_speed_m_s");
+  PetscPrintf(PETSC_COMM_WORLD, "one fluid, gravity 10 degrees off the mesh: max|v| %.3e m/s\n", vmax);
+  EXPECT_LT(vmax, 1e-8);
 }
