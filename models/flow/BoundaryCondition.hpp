@@ -4,7 +4,9 @@
 // written once for gradients, fluxes and the Jacobian.
 #include "holdfast/AD.hpp"
 #include "holdfast/Geometry.hpp"
+#include <petscsys.h>
 #include <string>
+#include <vector>
 
 namespace holdfast {
 
@@ -33,5 +35,11 @@ struct BoundaryCondition {
     return kind == BoundaryKind::Inlet || kind == BoundaryKind::Outlet || kind == BoundaryKind::Outflow;
   }
 };
+
+// Reads -bc_<region>_* for every region of the mesh (walls where none is given), the same for every
+// problem; an option that names no region is an error, since a typo would leave a wall where an inlet was
+// meant. exactVelocity: walls and inlets take the manufactured solution's velocity (verification).
+PetscErrorCode ReadBoundaryConditions(MPI_Comm comm, const std::vector<std::string> &regions, int dim,
+                                      bool exactVelocity, std::vector<BoundaryCondition> *bcs);
 
 } // namespace holdfast

@@ -232,70 +232,9 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
     PetscCheck(m->mms_.viscosity > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-mms_viscosity must be positive");
   }
 
-  // Boundary conditions, one set of options per mesh region; a -bc_<name>_* option naming no region
-  // is an error (a typo would otherwise leave a wall where an inlet was meant).
-  {
-    char *all;
-    PetscCall(PetscOptionsGetAll(NULL, &all));
-    std::string known;
-    for (const std::string &r : regions) known += " " + r;
-    const std::string opts(all);
-    PetscCall(PetscFree(all));
-    for (size_t pos = opts.find("-bc_"); pos != std::string::npos; pos = opts.find("-bc_", pos + 1)) {
-      if (pos > 0 && opts[pos - 1] != ' ') continue;
-      const size_t end = opts.find(' ', pos);
-      const std::string name = opts.substr(pos + 4, (end == std::string::npos ? opts.size() : end) - pos - 4);
-      bool found = false;
-      for (const std::string &r : regions)
-        for (const char *suffix :
-             {"_type", "_velocity", "_pressure", "_pressure_density", "_pressure_origin", "_water"})
-          found = found || name == r + suffix;
-      PetscCheck(
-          found, comm, PETSC_ERR_ARG_WRONG,
-          "Option -bc_%s names no boundary region of this mesh; regions:%s (options -bc_<region>_type, "
-          "_velocity, _pressure, _pressure_density, _pressure_origin, _water)",
-          name.c_str(), known.c_str());
-    }
-  }
+  PetscCall(ReadBoundaryConditions(comm, regions, dim, m->mms_.active, &m->bcs_));
   bool anyPressure = false;
-  for (const std::string &r : regions) {
-    BoundaryCondition bc;
-    bc.region = r;
-    PetscInt kind = (PetscInt)BoundaryKind::Wall, nv = dim, no = dim;
-    PetscBool exact = m->mms_.active ? PETSC_TRUE : PETSC_FALSE;
-    char opt[6][256];
-    std::snprintf(opt[0], sizeof opt[0], "-bc_%s_type", r.c_str());
-    std::snprintf(opt[1], sizeof opt[1], "-bc_%s_velocity", r.c_str());
-    std::snprintf(opt[2], sizeof opt[2], "-bc_%s_pressure", r.c_str());
-    std::snprintf(opt[3], sizeof opt[3], "-bc_%s_water", r.c_str());
-    std::snprintf(opt[4], sizeof opt[4], "-bc_%s_pressure_density", r.c_str());
-    std::snprintf(opt[5], sizeof opt[5], "-bc_%s_pressure_origin", r.c_str());
-    const std::string title = "Boundary conditions of region " + r;
-    PetscOptionsBegin(comm, NULL, title.c_str(), "holdfast");
-    PetscCall(PetscOptionsEList(opt[0], "Boundary condition of this region", NULL, kBoundaryKindNames,
-                                kNumBoundaryKinds, kBoundaryKindNames[kind], &kind, NULL));
-    PetscCall(PetscOptionsRealArray(opt[1], "Wall or inlet velocity [m/s]", NULL, bc.velocity, &nv, NULL));
-    PetscCall(PetscOptionsReal(opt[2], "Outlet pressure p_0 (at _pressure_origin) [Pa]", NULL, bc.pressure,
-                               &bc.pressure, NULL));
-    PetscCall(PetscOptionsReal(opt[4],
-                               "Density of the fluid column beside the outlet: p = p_0 + rho g.(x - x_0), "
-                               "0 for a uniform outlet pressure [kg/m^3]",
-                               NULL, bc.pressureDensity, &bc.pressureDensity, NULL));
-    PetscCall(PetscOptionsRealArray(opt[5], "Point x_0 where the outlet pressure is p_0 [m]", NULL,
-                                    bc.pressureOrigin, &no, NULL));
-    PetscCall(PetscOptionsReal(opt[3], "Water fraction of inflow [-]", NULL, bc.water, &bc.water, NULL));
-    PetscOptionsEnd();
-    bc.kind = (BoundaryKind)kind;
-    bc.exactVelocity = exact && (bc.kind == BoundaryKind::Wall || bc.kind == BoundaryKind::Inlet);
-    PetscCheck(bc.water >= 0 && bc.water <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "%s must lie in [0, 1]",
-               opt[3]);
-    PetscCheck(bc.pressureDensity >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "%s must not be negative [kg/m^3]",
-               opt[4]);
-    PetscCheck(no == dim || no == 0, comm, PETSC_ERR_ARG_SIZ, "%s needs %d coordinates [m]", opt[5],
-               (int)dim);
-    anyPressure = anyPressure || bc.fixesPressure();
-    m->bcs_.push_back(bc);
-  }
+  for (const BoundaryCondition &bc : m->bcs_) anyPressure = anyPressure || bc.fixesPressure();
   PressureLevel &pl = m->level_;
   pl.kind = levelSetByUser ? (PressureLevelKind)level
                            : (anyPressure ? PressureLevelKind::Boundary : PressureLevelKind::Pin);
