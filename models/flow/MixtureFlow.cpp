@@ -116,7 +116,7 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
                                   m->icVelocity_, &nvel, NULL));
   PetscCall(PetscOptionsBool("-ic_hydrostatic", "Start from the hydrostatic pressure of the initial fluid",
                              NULL, hydro, &hydro, NULL));
-  { // listed by -help whatever the physics; used with a free surface
+  if (freeSurface) { // the phase fraction's options, listed by -help only where there is one
     PetscCall(PetscOptionsReal("-vof_density_water", "Density of water [kg/m^3]", NULL, mix.densityHeavy,
                                &mix.densityHeavy, NULL));
     PetscCall(PetscOptionsReal("-vof_density_air", "Density of air [kg/m^3]", NULL, mix.densityLight,

@@ -85,9 +85,12 @@ for name, args, pattern in bad:
           text)
 
 code, text = run(["-help"] + cavity)
-check("-help lists holdfast options with units",
-      code == 0 and "-holdfast_time_end" in text and "[s]" in text and "-bc_top_type" in text and "[Pa s]" in text and "-vof_scheme" in text
-      and "-simple_relax_velocity" in text, text)
+check("-help lists holdfast options with units, only those of the scene's terms",
+      code == 0 and "-holdfast_time_end" in text and "[s]" in text and "-bc_top_type" in text and "[Pa s]" in text
+      and "-simple_relax_velocity" in text and "-vof_scheme" not in text and "-granular_mc" not in text, text)
+code, text = run(["-help", "-holdfast_physics", "free-surface"] + cavity)
+check("-help of a free-surface scene lists the fraction's options", code == 0 and "-vof_scheme" in text
+      and "-ic_water_level" in text and "-granular_mc" not in text, text)
 
 # A drifting initial state keeps every face flux away from the upwind switch.
 code, text = run(cavity + "-ic_velocity 0.1,0.05 -holdfast_dt 0.1 -holdfast_time_end 0.3 -pc_type lu "

@@ -64,15 +64,14 @@ Comparison Compare(const std::string &scene, const std::string &name) {
 }
 
 const std::string kDirect = " -ksp_type preonly -pc_type lu -pc_factor_mat_solver_type mumps ";
+const std::string kCavity =
+    "-dm_plex_box_faces 16,16 -flow_density 1 -flow_viscosity 0.01 -bc_top_velocity 1,0 "
+    "-holdfast_dt 0.5 -holdfast_time_end 2 ";
 
 } // namespace
 
 TEST(PressureLevel, CavityMeanAgreesWithPin) {
-  const Comparison c =
-      Compare("-dm_plex_box_faces 16,16 -flow_density 1 -flow_viscosity 0.01 -bc_top_velocity 1,0 "
-              "-holdfast_dt 0.5 -holdfast_time_end 2 -snes_rtol 1e-12 -snes_atol 1e-13" +
-                  kDirect,
-              "cavity");
+  const Comparison c = Compare(kCavity + "-snes_rtol 1e-12 -snes_atol 1e-13" + kDirect, "cavity");
   EXPECT_LT(c.velocity, 1e-9);
   EXPECT_LT(c.spread, 1e-9);
   EXPECT_LT(std::fabs(c.meanPressure), 1e-12);
@@ -106,10 +105,8 @@ TEST(PressureLevel, DamBreakMeanAgreesWithPin) {
 TEST(PressureLevel, DefaultFieldsplitSolvesTheMeanLevel) {
   // No -pc_type: the outer Schur split of the cell fields and the multiplier (SolverDefaults), the usual
   // velocity-pressure split nested in it. Same answer as the direct solve, to the Newton tolerance.
-  const std::string scene =
-      "-dm_plex_box_faces 16,16 -flow_density 1 -flow_viscosity 0.01 -bc_top_velocity 1,0 "
-      "-holdfast_dt 0.5 -holdfast_time_end 2 -snes_rtol 1e-10 -snes_atol 1e-12 "
-      "-flow_pressure_level mean -holdfast_output ";
+  const std::string scene = kCavity + "-snes_rtol 1e-10 -snes_atol 1e-12 -flow_pressure_level mean "
+                                      "-holdfast_output ";
   test::Scene(scene + "out/test_level_fieldsplit");
   test::Scene(scene + "out/test_level_direct" + kDirect);
   const double a = test::SeriesValue("out/test_level_fieldsplit", "kinetic_energy_J"),
