@@ -9,14 +9,49 @@ namespace {
 
 struct Errors {
   double velocity, pressure;
+  double interiorPressure; // over the cells without a boundary face, gauge removed over those cells
 };
+
+// L2 error of the pressure over the cells that touch no boundary, with its own mean difference removed.
+double InteriorPressureError(Simulation &sim, double time) {
+  Mesh &mesh = sim.mesh();
+  const Layout &L = sim.physics().layout();
+  const int ip = test::FieldOffset(sim, "pressure");
+  std::vector<double> ex(L.components);
+  double local[3] = {0, 0, 0}, global[3]; // sum V (p - pe), sum V, then sum V (p - pe - gauge)^2
+  const PetscScalar *u;
+  VecGetArrayRead(sim.solution(), &u);
+  auto interior = [&](PetscInt c) {
+    for (int id : mesh.cellFaces[c])
+      if (mesh.faces[id].right < 0) return false;
+    return true;
+  };
+  for (int pass = 0; pass < 2; ++pass) {
+    const double gauge = pass ? global[0] / global[1] : 0.0;
+    for (PetscInt c = 0; c < mesh.numCells; ++c) {
+      const PetscInt o = sim.assembler().ownedIndex(c);
+      if (o < 0 || !interior(c)) continue;
+      sim.physics().exactSolution(mesh.cells[c].x, time, ex.data());
+      const double e = u[o + ip] - ex[ip], V = mesh.cells[c].volume;
+      if (pass)
+        local[2] += (e - gauge) * (e - gauge) * V;
+      else {
+        local[0] += e * V;
+        local[1] += V;
+      }
+    }
+    MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
+  }
+  VecRestoreArrayRead(sim.solution(), &u);
+  return std::sqrt(global[2]);
+}
 
 Errors Run(const std::string &options, double time) {
   auto sim = test::Scene(options);
   std::vector<double> e;
   sim->errors(time, &e);
   const Layout &L = sim->physics().layout();
-  return {e.at(L.indexOf("velocity")), e.at(L.indexOf("pressure"))};
+  return {e.at(L.indexOf("velocity")), e.at(L.indexOf("pressure")), InteriorPressureError(*sim, time)};
 }
 
 // Errors on three refinements and the orders between the two finest.
@@ -25,11 +60,14 @@ void Study(const std::string &name, const std::string &base, const std::vector<s
   std::vector<Errors> err;
   for (const auto &m : meshes) err.push_back(Run(base + " " + m, time));
   const double ou = test::Order(err[1].velocity, err[2].velocity),
-               op = test::Order(err[1].pressure, err[2].pressure);
+               op = test::Order(err[1].pressure, err[2].pressure),
+               opi = test::Order(err[1].interiorPressure, err[2].interiorPressure);
   PetscPrintf(PETSC_COMM_WORLD,
-              "%s: L2 velocity %.3e %.3e %.3e  pressure %.3e %.3e %.3e  order u %.2f p %.2f\n", name.c_str(),
-              err[0].velocity, err[1].velocity, err[2].velocity, err[0].pressure, err[1].pressure,
-              err[2].pressure, ou, op);
+              "%s: L2 velocity %.3e %.3e %.3e  pressure %.3e %.3e %.3e (cells off the boundary %.3e %.3e %.3e)  "
+              "order u %.2f p %.2f (off the boundary %.2f)\n",
+              name.c_str(), err[0].velocity, err[1].velocity, err[2].velocity, err[0].pressure, err[1].pressure,
+              err[2].pressure, err[0].interiorPressure, err[1].interiorPressure, err[2].interiorPressure, ou, op,
+              opi);
   PetscMPIInt rank;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
   if (!rank) {
@@ -74,8 +112,12 @@ TEST(ManufacturedSolution, SteadyTriangles) {
     MPI_Barrier(PETSC_COMM_WORLD);
     meshes.push_back("-dm_plex_filename " + msh);
   }
-  // Velocity converges at second order; pressure does not (0.6 observed): corner triangles with a
-  // single interior neighbour reconstruct the pressure force one-sidedly. Recorded, not hidden.
+  // Velocity converges at second order (1.81); pressure at 0.59 only. Not the boundary: over the cells
+  // that touch none the order is 0.51 (printed). On triangles the line between two centroids misses the
+  // face centroid by O(h), so every linearly interpolated face value (the Rhie-Chow flux's normal velocity
+  // above all) carries an O(h) skewness error the Cartesian and the distorted quadrilateral meshes do not
+  // have (p: 1.98, 1.97); the pressure, the continuity constraint's multiplier, takes it. A skewness
+  // correction of the face values is the remedy (not done). The bound is the measured order less 0.09.
   Study("steady triangles", kSteady, meshes, 2000, 1.7, 0.5);
 }
 
