@@ -1,5 +1,4 @@
 #include "models/flow/MixtureFlow.hpp"
-#include "models/granular/EulerianStrain.hpp"
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -23,10 +22,9 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
     m->ic_ = m->layout_.add(m->phase_, 1, FieldRole::Fraction);
     m->layout_.bound(0.0, 1.0);
   }
-  if (m->granular_) {
+  if (m->granular_) { // the soil's own terms: the displacement and its carrier
     PetscBool displacement = PETSC_FALSE;
-    PetscInt form = (PetscInt)m->displacement_.form, scheme = (PetscInt)m->displacement_.scheme.kind,
-             carrier = 0;
+    PetscInt carrier = 0;
     static const char *const carriers[] = {"soil", "elliptic"};
     PetscOptionsBegin(comm, NULL, "Eulerian displacement of the soil (thesis 3.1.5)", "holdfast");
     PetscCall(PetscOptionsBool(
@@ -34,25 +32,21 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
         "Transport the displacement with the soil velocity c_S v and write the Euler-Almansi "
         "strains (3.23, 3.33)",
         NULL, displacement, &displacement, NULL));
-    PetscCall(PetscOptionsEList("-granular_displacement_form",
-                                "Displacement transport: conservative (3.33, thesis) or advective", NULL,
-                                kDisplacementFormNames, 2, kDisplacementFormNames[form], &form, NULL));
-    PetscCall(PetscOptionsEList("-granular_displacement_scheme", "Face value of the displacement", NULL,
-                                kConvectionNames, 4, kConvectionNames[scheme], &scheme, NULL));
     PetscCall(
         PetscOptionsEList("-granular_displacement_velocity",
                           "Velocity carrying the displacement: soil (c_S v, 3.34) or elliptic (the solid "
                           "velocity of 5.3, its own field)",
                           NULL, carriers, 2, carriers[carrier], &carrier, NULL));
-    PetscCall(PetscOptionsReal("-granular_elliptic_aw", "Elliptic-relaxation constant a_w of (5.3) [m^2]",
-                               NULL, m->elliptic_.aw, &m->elliptic_.aw, NULL));
     PetscOptionsEnd();
-    m->displacement_.form = (DisplacementForm)form;
-    m->displacement_.scheme.kind = (ConvectionKind)scheme;
-    PetscCheck(m->elliptic_.aw > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
-               "-granular_elliptic_aw must be positive [m^2]");
-    if (displacement && carrier == 1) m->ivs_ = m->layout_.add("solid_velocity", dim, FieldRole::Auxiliary);
-    if (displacement) m->iu_ = m->layout_.add("displacement", dim, FieldRole::Displacement);
+    std::unique_ptr<FlowTerm> term;
+    if (displacement && carrier == 1) {
+      PetscCall(SolidVelocityTerm::create(comm, &m->layout_, &term));
+      m->terms_.push_back(std::move(term));
+    }
+    if (displacement) {
+      PetscCall(DisplacementTerm::create(comm, &m->layout_, &m->upwind_, &term));
+      m->terms_.push_back(std::move(term));
+    }
   }
   PetscCheck(m->layout_.components <= kMaxComponents, comm, PETSC_ERR_SUP,
              "MixtureFlow holds at most %d unknowns", kMaxComponents);
@@ -328,23 +322,23 @@ std::vector<Monitor> MixtureFlow::monitors() const {
 std::vector<std::string> MixtureFlow::derivedFields() const {
   if (!granular_) return {};
   std::vector<std::string> names = {"strain_rate", "viscosity"};
-  if (iu_ >= 0)
-    for (const char *n : {"strain_norm", "strain_norm_textbook", "det_F"}) names.push_back(n);
+  for (const auto &t : terms_)
+    for (const std::string &n : t->derivedFields()) names.push_back(n);
   return names;
 }
 
 void MixtureFlow::cellDerived(const CellGeom &cell, const double *U, const double *Q, double time,
                               double *out) const {
-  // the plastic strain rate lambda_dot (3.19), the cell viscosity, and the Euler-Almansi strain norms
+  // the plastic strain rate lambda_dot (3.19), the cell viscosity, then the terms' (strain norms)
   out[0] = granularRheology_.strainRate(Q, dim_);
   StepContext ctx;
   ctx.time = time;
   out[1] = cellViscosity(cell, U, Q, ctx);
-  if (iu_ < 0) return;
-  const EulerianStrain e(&Q[iu_ * dim_], dim_);
-  out[2] = e.thesisNorm;
-  out[3] = e.textbookNorm;
-  out[4] = e.detF;
+  out += 2;
+  for (const auto &t : terms_) {
+    t->cellDerived(U, Q, out);
+    out += t->derivedFields().size();
+  }
 }
 
 void MixtureFlow::cellMonitors(const CellGeom &cell, const double *U, double *v) const {

@@ -20,8 +20,9 @@
 #include "models/flow/PressureLevel.hpp"
 #include "models/flow/RhieChowFlux.hpp"
 #include "models/flow/UpwindWeight.hpp"
-#include "models/granular/DisplacementTransport.hpp"
-#include "models/granular/EllipticSolidVelocity.hpp"
+#include "models/flow/FlowTerm.hpp"
+#include "models/granular/DisplacementTerm.hpp"
+#include "models/granular/SolidVelocityTerm.hpp"
 #include "models/granular/GranularRheology.hpp"
 #include "models/porous/PorousMedium.hpp"
 #include "models/vof/HricFaceValue.hpp"
@@ -94,14 +95,6 @@ private:
     for (int k = 0; k < dd; ++k) grad[k] = value(Q[k]);
     return mix_.mu(water(U), S(granularRheology_.viscosity(value(U[ip_]), grad, dim_, ctx.time)));
   }
-  // Volume flux through face f that carries the displacement: the soil's, c_f F (3.34), or that of the
-  // elliptic solid velocity (5.3) with face value vSf, vSf.n A.
-  template <class S> S carrierFlux(const FaceGeom &f, const S &cf, const S &Fv, const S *vSf) const {
-    if (ivs_ < 0) return cf * Fv;
-    S FS = 0.0;
-    for (int k = 0; k < dim_; ++k) FS += vSf[k] * f.n[k] * f.area;
-    return FS;
-  }
   template <class S>
   void boundaryState(const FaceGeom &f, const CellGeom &c, const S *UP, const StepContext &ctx, S *UB) const;
   double surfaceAbove(const double *x) const; // height of the initial water's top above x, or -inf [m]
@@ -118,10 +111,9 @@ private:
   bool granular_ = false; // the heavy phase is a rigid-perfectly-plastic soil
   GranularRheology granularRheology_;
   std::string phase_ = "water"; // name of the heavy phase's field and monitors
-  int iu_ = -1;                 // first displacement component (-granular_displacement), or -1
-  int ivs_ = -1;                // first component of the elliptic solid velocity, or -1 (v^S = c_S v)
-  DisplacementTransport displacement_;
-  EllipticSolidVelocity elliptic_;
+  // The terms with fields of their own (granular: the displacement and its elliptic solid velocity), in
+  // the order their fields were added.
+  std::vector<std::unique_ptr<FlowTerm>> terms_;
   ManufacturedSolution mms_;
   GravityPotential body_; // the body force, from -flow_gravity
   PressureLevel level_;

@@ -51,16 +51,7 @@ void MixtureFlow::boundaryState(const FaceGeom &f, const CellGeom &c, const S *U
     UB[ip_] = S(bc.pressure - bc.pressureDensity * body_.difference(r));
   } else
     UB[ip_] = UP[ip_] - mix_.rho(water(UP)) * body_.difference(f.d);
-  // Displacement: zero on walls (thesis 5.2.2), zero gradient elsewhere.
-  if (iu_ >= 0 && bc.kind == BoundaryKind::Wall)
-    for (int k = 0; k < dim_; ++k) UB[iu_ + k] = 0.0;
-  if (ivs_ >= 0 && bc.kind == BoundaryKind::Wall) // the solid velocity too; tangential on slip faces
-    for (int k = 0; k < dim_; ++k) UB[ivs_ + k] = 0.0;
-  if (ivs_ >= 0 && (bc.kind == BoundaryKind::Slip || bc.kind == BoundaryKind::Symmetry)) {
-    S vn = 0.0;
-    for (int k = 0; k < dim_; ++k) vn += UP[ivs_ + k] * f.n[k];
-    for (int k = 0; k < dim_; ++k) UB[ivs_ + k] = UP[ivs_ + k] - vn * f.n[k];
-  }
+  for (const auto &t : terms_) t->boundaryValues(f, bc, UP, UB); // the terms' own fields
   // Water fraction: prescribed where fluid enters, zero gradient elsewhere.
   if (ic_ >= 0) {
     if (bc.kind == BoundaryKind::Inlet ||
@@ -137,16 +128,8 @@ void MixtureFlow::interiorFluxT(const FaceGeom &f, const CellGeom &cl, const Cel
                                      S(absF * (ctx.timeStep / cr.volume)));
     F[ic_] = porous_.fractionFluxScale(nf) * cf * Fv;
     rhoConv = mix_.rho(cf);
-    // displacement carried by the soil velocity c_S v (3.34), whose face flux is the soil volume flux,
-    // or by the elliptic solid velocity (5.3)
-    if (ivs_ >= 0) elliptic_.faceFlux(f.area, dist, &UL[ivs_], &UR[ivs_], dim, &F[ivs_]);
-    if (iu_ >= 0) {
-      S vSf[3];
-      for (int k = 0; k < dim && ivs_ >= 0; ++k) vSf[k] = (1.0 - lam) * UL[ivs_ + k] + lam * UR[ivs_ + k];
-      const S FS = carrierFlux(f, cf, Fv, vSf);
-      const S wS = ivs_ >= 0 ? upwind_.left(FS, f.area) : wL;
-      displacement_.faceFlux(FS, &UL[iu_], &UR[iu_], &QL[iu_ * dim], &QR[iu_ * dim], f, wS, dim, &F[iu_]);
-    }
+    const FlowFace<S> face{f, UL, UR, QL, QR, false, dist, Fv, wL, cf};
+    for (const auto &t : terms_) t->faceFlux(face, F);
   }
   const S mdot = faceScale.convection * rhoConv * Fv;
   // Momentum: convection and viscous stress mu (grad u + grad u^T).n with non-orthogonal correction.
@@ -201,11 +184,8 @@ void MixtureFlow::boundaryFluxT(const FaceGeom &f, const CellGeom &c, const S *U
     const S cf = outflow ? cP : UB[ic_];
     F[ic_] = porous_.fractionFluxScale(m.porosity) * cf * Fv;
     rhoConv = mix_.rho(cf);
-    if (ivs_ >= 0) elliptic_.faceFlux(f.area, dperp, &UP[ivs_], &UB[ivs_], dim, &F[ivs_]);
-    if (iu_ >= 0) {
-      const S FS = carrierFlux(f, cf, Fv, &UB[ivs_ >= 0 ? ivs_ : 0]);
-      displacement_.boundaryFlux(FS, &UP[iu_], &UB[iu_], dim, &F[iu_]);
-    }
+    const FlowFace<S> face{f, UP, UB, QP, QP, true, dperp, Fv, S(0.0), cf};
+    for (const auto &t : terms_) t->faceFlux(face, F);
   }
   // Viscous stress: normal derivative from the face value, transposed part from the cell gradient.
   const S mu = mms_.active ? S(mms_.viscosityAt(f.x)) : cellViscosity(c, UP, QP, ctx);
@@ -236,15 +216,8 @@ void MixtureFlow::cellResidualT(const CellGeom &c, const S *U, const S *Udot, co
                        Q[nc * dim_ + i] + rho * kappa * U[i] - source[i]);
   R[ip_] = level_.kind == PressureLevelKind::Mean ? level_.continuity(c, G[ilambda_]) : S(0.0);
   if (ic_ >= 0) R[ic_] = c.volume * porous_.fractionStorage(m.porosity) * Udot[ic_];
-  if (ivs_ >= 0) elliptic_.cellResidual(c.volume, cw, U, &U[ivs_], dim_, &R[ivs_]);
-  if (iu_ >= 0) { // du/dt = v^S: c_S v (div v^S = c_S div v + v.grad c_S) or the elliptic one
-    S vS[3], divVS = 0.0;
-    for (int i = 0; i < dim_; ++i) {
-      vS[i] = ivs_ >= 0 ? U[ivs_ + i] : S(cw * U[i]);
-      divVS += ivs_ >= 0 ? Q[(ivs_ + i) * dim_ + i] : S(cw * Q[i * dim_ + i] + U[i] * Q[ic_ * dim_ + i]);
-    }
-    displacement_.cellResidual(c.volume, &U[iu_], &Udot[iu_], vS, divVS, dim_, &R[iu_]);
-  }
+  const FlowCell<S> cell{c, U, Udot, Q, cw};
+  for (const auto &t : terms_) t->cellResidual(cell, R);
 }
 
 template <class S>
