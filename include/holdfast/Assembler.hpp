@@ -52,6 +52,7 @@ private:
   int dim_, nc_, nq_;
   PetscInt pinCell_ = -1; // local cell whose pinned component carries the gauge condition
   bool wide_ = false;     // the stencil needs more derivatives than ADReal holds: ADRealWide
+  std::vector<int> fluxGradients_, cellGradients_; // gradient entries (q * dim + k) seeded at faces, cells
   // Global unknowns: ng_ of them, held by the first rank at local offset gLocal_ and owned offset gOwned_
   // (-1 elsewhere), global index gIndex_ everywhere; their values G_, broadcast at each evaluation.
   int ng_ = 0;

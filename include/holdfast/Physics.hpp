@@ -53,6 +53,9 @@ public:
   virtual const Layout &layout() const = 0;
   // Quantities whose cell gradients are reconstructed (least squares over face differences).
   virtual int numGradients() const = 0;
+  // Do the face fluxes read the gradient of quantity q? The Jacobian of a face is taken with respect to
+  // those only; a wrong false makes it inexact (the Jacobian tests would see it).
+  virtual bool fluxReadsGradient(int) const { return true; }
   // Does boundary region `region` take part in the reconstruction of quantity q?
   virtual bool boundaryInGradient(int q, int region) const = 0;
   // Component whose equation is replaced by a gauge condition in one cell (-1: none).

@@ -44,6 +44,8 @@ public:
   virtual ~FlowTerm() = default;
   // Derived cell quantities written with each snapshot, from a cell's state and gradients.
   virtual std::vector<std::string> derivedFields() const { return {}; }
+  // Does this term's face flux need the gradient of quantity q, if q is one of its fields' components?
+  virtual bool faceReadsGradient(int) const { return true; }
   virtual void cellDerived(const double *, const double *, double *) const {}
   HOLDFAST_FLOW_TERM_KERNELS(double, = 0)
   HOLDFAST_FLOW_TERM_KERNELS(ADReal, = 0)

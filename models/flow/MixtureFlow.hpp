@@ -43,6 +43,14 @@ public:
 
   const Layout &layout() const override { return layout_; }
   int numGradients() const override { return layout_.components + 1; }
+  // The pressure enters the faces through the balanced difference and its reconstruction (the last
+  // quantity), never through its own gradient; the terms know theirs.
+  bool fluxReadsGradient(int q) const override {
+    if (q == ip_) return false;
+    for (const auto &t : terms_)
+      if (!t->faceReadsGradient(q)) return false;
+    return true;
+  }
   bool boundaryInGradient(int q, int region) const override {
     return q < layout_.components || bcs_[region].fixesPressure();
   }

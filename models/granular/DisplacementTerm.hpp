@@ -23,6 +23,10 @@ public:
   }
   void cellDerived(const double *U, const double *Q, double *out) const override;
 
+  // Only QUICK's face value reads the displacement gradient.
+  bool faceReadsGradient(int q) const override {
+    return q < iu_ || q >= iu_ + dim_ || transport_.scheme.kind == ConvectionKind::Quick;
+  }
   template <class S>
   void boundaryValuesT(const FaceGeom &, const BoundaryCondition &bc, const S *, S *UB) const {
     if (bc.kind == BoundaryKind::Wall)

@@ -14,6 +14,7 @@ public:
   // Reads -granular_elliptic_aw and adds the field to the layout.
   static PetscErrorCode create(MPI_Comm comm, Layout *layout, std::unique_ptr<FlowTerm> *term);
 
+  bool faceReadsGradient(int q) const override { return q < is_ || q >= is_ + dim_; } // a two-point flux
   template <class S>
   void boundaryValuesT(const FaceGeom &f, const BoundaryCondition &bc, const S *UP, S *UB) const {
     if (bc.kind == BoundaryKind::Wall)

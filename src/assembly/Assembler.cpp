@@ -124,7 +124,17 @@ PetscErrorCode Assembler::setUp() {
   for (PetscInt c = 0; c < n; ++c) localMax = std::max(localMax, (unsigned long)neighbours_[c].size());
   PetscCallMPI(MPI_Allreduce(&localMax, &maxNeighbours, 1, MPI_UNSIGNED_LONG, MPI_MAX,
                              PetscObjectComm((PetscObject)dm)));
-  const int seeds = std::max(2 * (nc_ + nq_ * dim_), (int)(1 + maxNeighbours) * nc_);
+  ng_ = phys_.layout().globals;
+  // A face is differentiated with respect to the gradients its flux reads only (Physics::fluxReadsGradient),
+  // a cell with respect to all of its own.
+  fluxGradients_.clear();
+  cellGradients_.clear();
+  for (int m = 0; m < nq_ * dim_; ++m) {
+    cellGradients_.push_back(m);
+    if (phys_.fluxReadsGradient(m / dim_)) fluxGradients_.push_back(m);
+  }
+  const int seeds = std::max(
+      {2 * (nc_ + (int)fluxGradients_.size()), 2 * nc_ + nq_ * dim_ + ng_, (int)(1 + maxNeighbours) * nc_});
   wide_ = seeds > kMaxDerivatives;
   PetscCall(PetscInfo(NULL, "holdfast: %d derivatives per local stencil, %s\n", seeds,
                       wide_ ? "ADRealWide" : "ADReal"));
@@ -148,7 +158,6 @@ PetscErrorCode Assembler::setUp() {
   ownedCells_.clear();
   for (PetscInt c = 0; c < n; ++c)
     if (ownedIndex_[c] >= 0) ownedCells_.push_back(c);
-  ng_ = phys_.layout().globals;
   G_.assign(ng_, 0.0);
   if (ng_ > 0) {
     PetscInt goff = 0;
@@ -356,7 +365,8 @@ PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, con
     for (PetscInt nb : neighbours_[c]) blk.position(nb);
   };
   // Adds d(contribution)/d(gradients of c) * d(gradients of c)/d(unknowns) to the block.
-  auto chainGradients = [&](PetscInt c, int seed0) {
+  // entries: the gradient entries seeded, at seed0, seed0 + 1, ...
+  auto chainGradients = [&](PetscInt c, int seed0, const std::vector<int> &entries) {
     const size_t ns = 1 + neighbours_[c].size();
     const int nvar = (int)ns * nc_;
     const double *dq = &dQ_[dQOffset_[c]];
@@ -364,8 +374,9 @@ PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, con
     pos[0] = blk.position(c);
     for (size_t s = 1; s < ns; ++s) pos[s] = blk.position(neighbours_[c][s - 1]);
     for (int r = 0; r < nc_; ++r)
-      for (int m = 0; m < qd; ++m) {
-        const double a = Fad[r].dx(seed0 + m);
+      for (size_t e = 0; e < entries.size(); ++e) {
+        const int m = entries[e];
+        const double a = Fad[r].dx(seed0 + (int)e);
         if (a == 0.0) continue;
         const double *row = &dq[(size_t)m * nvar];
         for (size_t s = 0; s < ns; ++s)
@@ -394,15 +405,20 @@ PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, con
     blk.reset(nc_);
     const double *uL = cellState(U, L);
     if (R >= 0) {
-      const int nvar = 2 * (nc_ + qd);
+      const int nq = (int)fluxGradients_.size(), nvar = 2 * (nc_ + nq);
       const double *uR = cellState(U, R);
       for (int k = 0; k < nc_; ++k) {
         UL[k] = AD(nvar, k, uL[k]);
         UR[k] = AD(nvar, nc_ + k, uR[k]);
       }
-      for (int m = 0; m < qd; ++m) {
-        QL[m] = AD(nvar, 2 * nc_ + m, Q_[(size_t)L * qd + m]);
-        QR[m] = AD(nvar, 2 * nc_ + qd + m, Q_[(size_t)R * qd + m]);
+      for (int m = 0; m < qd; ++m) { // constants, but for the gradients the flux reads
+        QL[m] = AD(Q_[(size_t)L * qd + m]);
+        QR[m] = AD(Q_[(size_t)R * qd + m]);
+      }
+      for (int e = 0; e < nq; ++e) {
+        const int m = fluxGradients_[e];
+        QL[m] = AD(nvar, 2 * nc_ + e, Q_[(size_t)L * qd + m]);
+        QR[m] = AD(nvar, 2 * nc_ + nq + e, Q_[(size_t)R * qd + m]);
       }
       phys_.interiorFlux(f, mesh_.cells[L], mesh_.cells[R], UL.data(), UR.data(), QL.data(), QR.data(), ctx,
                          Fad.data());
@@ -415,18 +431,20 @@ PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, con
           blk.at(r, pL, j) += Fad[r].dx(j);
           blk.at(r, pR, j) += Fad[r].dx(nc_ + j);
         }
-      chainGradients(L, 2 * nc_);
-      chainGradients(R, 2 * nc_ + qd);
+      chainGradients(L, 2 * nc_, fluxGradients_);
+      chainGradients(R, 2 * nc_ + nq, fluxGradients_);
     } else {
-      const int nvar = nc_ + qd;
+      const int nq = (int)fluxGradients_.size(), nvar = nc_ + nq;
       for (int k = 0; k < nc_; ++k) UL[k] = AD(nvar, k, uL[k]);
-      for (int m = 0; m < qd; ++m) QL[m] = AD(nvar, nc_ + m, Q_[(size_t)L * qd + m]);
+      for (int m = 0; m < qd; ++m) QL[m] = AD(Q_[(size_t)L * qd + m]);
+      for (int e = 0; e < nq; ++e)
+        QL[fluxGradients_[e]] = AD(nvar, nc_ + e, Q_[(size_t)L * qd + fluxGradients_[e]]);
       phys_.boundaryFlux(f, mesh_.cells[L], UL.data(), QL.data(), ctx, Fad.data());
       registerStencil(L);
       blk.zero();
       for (int r = 0; r < nc_; ++r)
         for (int j = 0; j < nc_; ++j) blk.at(r, 0, j) += Fad[r].dx(j);
-      chainGradients(L, nc_);
+      chainGradients(L, nc_, fluxGradients_);
     }
     PetscCall(insert(L, 1.0));
     if (R >= 0) PetscCall(insert(R, -1.0));
@@ -451,7 +469,7 @@ PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, con
     blk.zero();
     for (int r = 0; r < nc_; ++r)
       for (int j = 0; j < nc_; ++j) blk.at(r, 0, j) += Fad[r].dx(j) + shift * Fad[r].dx(nc_ + j);
-    chainGradients(c, 2 * nc_);
+    chainGradients(c, 2 * nc_, cellGradients_);
     PetscCall(insert(c, 1.0));
     if (!ng_) continue;
     for (int r = 0; r < nc_; ++r)
