@@ -199,6 +199,28 @@ PetscErrorCode CreateMesh(MPI_Comm comm, Mesh *mesh) {
                         NULL, partitioners, 2, partitioners[partitioner], &partitioner, NULL));
   PetscOptionsEnd();
   if (partitioner == 1) PetscCall(PetscOptionsSetValue(NULL, "-dm_distribute", "0")); // distributed below
+  if (!fromFile) { // PETSc takes a box of zero cells and fails far from the cause
+    PetscInt faces[3] = {1, 1, 1}, nf = 3;
+    PetscReal lower[3] = {0, 0, 0}, upper[3] = {1, 1, 1};
+    PetscInt nl = 3, nu = 3;
+    PetscBool facesSet, lowerSet, upperSet;
+    PetscCall(PetscOptionsGetIntArray(NULL, NULL, "-dm_plex_box_faces", faces, &nf, &facesSet));
+    PetscCall(PetscOptionsGetRealArray(NULL, NULL, "-dm_plex_box_lower", lower, &nl, &lowerSet));
+    PetscCall(PetscOptionsGetRealArray(NULL, NULL, "-dm_plex_box_upper", upper, &nu, &upperSet));
+    for (PetscInt k = 0; facesSet && k < nf; ++k)
+      PetscCheck(faces[k] > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+                 "-dm_plex_box_faces needs a positive number of cells in every direction, got %" PetscInt_FMT
+                 " in direction %" PetscInt_FMT,
+                 faces[k], k);
+    const PetscInt n = std::max(lowerSet ? nl : 0, upperSet ? nu : 0);
+    for (PetscInt k = 0; k < n; ++k) {
+      const double lo = lowerSet && k < nl ? lower[k] : 0.0, hi = upperSet && k < nu ? upper[k] : 1.0;
+      PetscCheck(std::isfinite(lo) && std::isfinite(hi) && hi > lo, comm, PETSC_ERR_ARG_OUTOFRANGE,
+                 "-dm_plex_box_upper must exceed -dm_plex_box_lower in every direction, finitely [m]; "
+                 "direction %" PetscInt_FMT ": %g to %g",
+                 k, lo, hi);
+    }
+  }
   DM dm;
   PetscCall(DMCreate(comm, &dm));
   mesh->dm = dm; // owned by the mesh from here on, so an error below leaks nothing

@@ -77,6 +77,8 @@ bad = [
     ("hydrostatic boxes under oblique gravity", ["-holdfast_physics", "free-surface", "-flow_gravity", "1,-9",
                                                  "-ic_water_box", "0,0.5,0,0.5"], r"give the initial water by"),
     ("non-finite mesh rotation", ["-holdfast_mesh_rotation", "inf"], r"must be finite"),
+    ("a box of zero cells", ["-dm_plex_box_faces", "0,4"], r"positive number of cells in every direction"),
+    ("an empty box", ["-dm_plex_box_upper", "0,1"], r"must exceed -dm_plex_box_lower"),
 ]
 for name, args, pattern in bad:
     out = "bad_" + re.sub(r"\W", "_", name)
