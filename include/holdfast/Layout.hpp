@@ -19,7 +19,7 @@ enum class FieldRole {
 };
 
 struct FieldInfo {
-  std::string name; // section field name, e.g. "velocity": -fieldsplit_velocity_pc_type works
+  std::string name; // section field name: -fieldsplit_<name>_pc_type works
   int components;
   int offset; // first component within a cell's dof block, or within the global block
   FieldRole role;

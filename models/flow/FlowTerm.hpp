@@ -42,7 +42,8 @@ template <class S> struct FlowCell {
 class FlowTerm {
 public:
   virtual ~FlowTerm() = default;
-  // Derived cell quantities written with each snapshot, from a cell's state and gradients.
+  // Derived cell quantities written with each snapshot, from a cell's state and gradients (cellDerived
+  // writes as many values as derivedFields has names).
   virtual std::vector<std::string> derivedFields() const { return {}; }
   // Does this term's face flux need the gradient of quantity q, if q is one of its fields' components?
   virtual bool faceReadsGradient(int) const { return true; }

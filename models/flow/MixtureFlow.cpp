@@ -47,6 +47,7 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
       PetscCall(DisplacementTerm::create(comm, &m->layout_, &m->upwind_, &term));
       m->terms_.push_back(std::move(term));
     }
+    for (const auto &t : m->terms_) m->termDerived_.push_back(t->derivedFields().size());
   }
   PetscCheck(m->layout_.components <= kMaxComponents, comm, PETSC_ERR_SUP,
              "MixtureFlow holds at most %d unknowns", kMaxComponents);
@@ -335,9 +336,9 @@ void MixtureFlow::cellDerived(const CellGeom &cell, const double *U, const doubl
   ctx.time = time;
   out[1] = cellViscosity(cell, U, Q, ctx);
   out += 2;
-  for (const auto &t : terms_) {
-    t->cellDerived(U, Q, out);
-    out += t->derivedFields().size();
+  for (size_t i = 0; i < terms_.size(); ++i) {
+    terms_[i]->cellDerived(U, Q, out);
+    out += termDerived_[i];
   }
 }
 

@@ -122,6 +122,7 @@ private:
   // The terms with fields of their own (granular: the displacement and its elliptic solid velocity), in
   // the order their fields were added.
   std::vector<std::unique_ptr<FlowTerm>> terms_;
+  std::vector<size_t> termDerived_; // how many derived fields each term writes
   ManufacturedSolution mms_;
   GravityPotential body_; // the body force, from -flow_gravity
   PressureLevel level_;

@@ -99,19 +99,19 @@ PetscErrorCode Simulation::setUpSection() {
       if (!L.fields[f].global())
         PetscCall(PetscSectionSetFieldDof(s, c, (PetscInt)f, L.fields[f].components));
   }
-  if (L.globals > 0) {
+  if (L.globals > 0) { // the global unknowns, on one vertex of the first rank
     PetscInt host = mesh_.globalHost, found;
     PetscCallMPI(MPI_Allreduce(&host, &found, 1, MPIU_INT, MPI_MAX, comm_));
     PetscCheck(found >= 0, comm_, PETSC_ERR_SUP,
                "The first rank holds no vertex of its own to carry the %d global unknowns: a finer mesh or "
                "fewer ranks",
                L.globals);
-  }
-  if (L.globals > 0 && mesh_.globalHost >= 0) { // the global unknowns, on one vertex of the first rank
-    PetscCall(PetscSectionSetDof(s, mesh_.globalHost, L.globals));
-    for (size_t f = 0; f < L.fields.size(); ++f)
-      if (L.fields[f].global())
-        PetscCall(PetscSectionSetFieldDof(s, mesh_.globalHost, (PetscInt)f, L.fields[f].components));
+    if (host >= 0) {
+      PetscCall(PetscSectionSetDof(s, host, L.globals));
+      for (size_t f = 0; f < L.fields.size(); ++f)
+        if (L.fields[f].global())
+          PetscCall(PetscSectionSetFieldDof(s, host, (PetscInt)f, L.fields[f].components));
+    }
   }
   PetscCall(PetscSectionSetUp(s));
   PetscCall(DMSetLocalSection(mesh_.dm, s));
