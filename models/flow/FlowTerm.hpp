@@ -31,13 +31,16 @@ template <class S> struct FlowFace {
 template <class S> struct FlowCell {
   const CellGeom &c;
   const S *U, *Udot, *Q;
-  S heavy; // the heavy phase's fraction
+  const S *G; // the global unknowns
+  S heavy;    // the heavy phase's fraction
+  const StepContext &ctx;
 };
 
 #define HOLDFAST_FLOW_TERM_KERNELS(S, SPEC)                                                                  \
   virtual void boundaryValues(const FaceGeom &, const BoundaryCondition &, const S *UP, S *UB) const SPEC;   \
   virtual void faceFlux(const FlowFace<S> &, S *F) const SPEC;                                               \
-  virtual void cellResidual(const FlowCell<S> &, S *R) const SPEC;
+  virtual void cellResidual(const FlowCell<S> &, S *R) const SPEC;                                           \
+  virtual void cellGlobalResidual(const FlowCell<S> &, S *RG) const SPEC;
 
 class FlowTerm {
 public:
@@ -53,11 +56,13 @@ public:
   HOLDFAST_FLOW_TERM_KERNELS(ADRealWide, = 0)
 };
 
-// Derived implements boundaryValuesT, faceFluxT and cellResidualT once, as templates.
+// Derived implements boundaryValuesT, faceFluxT and cellResidualT once, as templates, and
+// cellGlobalResidualT (its part of the global rows, a sum over the cells) when it owns a global unknown.
 template <class Derived> class FlowTermT : public FlowTerm {
   const Derived &self() const { return static_cast<const Derived &>(*this); }
 
 public:
+  template <class S> void cellGlobalResidualT(const FlowCell<S> &, S *) const {}
 #define HOLDFAST_FLOW_TERM_FORWARD(S)                                                                        \
   void boundaryValues(const FaceGeom &f, const BoundaryCondition &bc, const S *UP, S *UB) const override {   \
     self().template boundaryValuesT<S>(f, bc, UP, UB);                                                       \
@@ -67,6 +72,9 @@ public:
   }                                                                                                          \
   void cellResidual(const FlowCell<S> &cell, S *R) const override {                                          \
     self().template cellResidualT<S>(cell, R);                                                               \
+  }                                                                                                          \
+  void cellGlobalResidual(const FlowCell<S> &cell, S *RG) const override {                                   \
+    self().template cellGlobalResidualT<S>(cell, RG);                                                        \
   }
   HOLDFAST_FLOW_TERM_FORWARD(double)
   HOLDFAST_FLOW_TERM_FORWARD(ADReal)

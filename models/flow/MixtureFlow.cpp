@@ -249,7 +249,8 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
       }
     PetscCallMPI(MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, comm));
     pl.meanVolume = global[0] / global[1];
-    m->ilambda_ = m->layout_.addGlobal("pressure_level", 1, false);
+    m->terms_.push_back(PressureLevelTerm::create(&m->layout_, pl));
+    m->termDerived_.push_back(0);
   }
   *physics = std::move(m);
   return 0;

@@ -18,6 +18,7 @@
 #include "models/flow/ManufacturedSolution.hpp"
 #include "models/flow/MixtureProperties.hpp"
 #include "models/flow/PressureLevel.hpp"
+#include "models/flow/PressureLevelTerm.hpp"
 #include "models/flow/RhieChowFlux.hpp"
 #include "models/flow/UpwindWeight.hpp"
 #include "models/flow/FlowTerm.hpp"
@@ -126,7 +127,6 @@ private:
   ManufacturedSolution mms_;
   GravityPotential body_; // the body force, from -flow_gravity
   PressureLevel level_;
-  int ilambda_ = -1; // the multiplier of the mean pressure level, in the global block
   std::vector<BoundaryCondition> bcs_;
   // initial condition
   double icVelocity_[3] = {0, 0, 0};

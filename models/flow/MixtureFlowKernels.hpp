@@ -214,9 +214,9 @@ void MixtureFlow::cellResidualT(const CellGeom &c, const S *U, const S *Udot, co
   for (int i = 0; i < dim_; ++i)
     R[i] = c.volume * (transient * (rho * Udot[i] + U[i] * mix_.drhodc(cw) * cdot) + added * rho * Udot[i] +
                        Q[nc * dim_ + i] + rho * kappa * U[i] - source[i]);
-  R[ip_] = level_.kind == PressureLevelKind::Mean ? level_.continuity(c, G[ilambda_]) : S(0.0);
+  R[ip_] = 0.0;
   if (ic_ >= 0) R[ic_] = c.volume * porous_.fractionStorage(m.porosity) * Udot[ic_];
-  const FlowCell<S> cell{c, U, Udot, Q, cw};
+  const FlowCell<S> cell{c, U, Udot, Q, G, cw, ctx};
   for (const auto &t : terms_) t->cellResidual(cell, R);
 }
 
@@ -226,9 +226,10 @@ void MixtureFlow::pinResidualT(const CellGeom &c, const S *U, const StepContext 
 }
 
 template <class S>
-void MixtureFlow::cellGlobalResidualT(const CellGeom &c, const S *U, const S *, const StepContext &ctx,
+void MixtureFlow::cellGlobalResidualT(const CellGeom &c, const S *U, const S *G, const StepContext &ctx,
                                       S *RG) const {
-  if (level_.kind == PressureLevelKind::Mean) RG[ilambda_] = level_.constraint(c, U[ip_], ctx.timeStep);
+  const FlowCell<S> cell{c, U, nullptr, nullptr, G, water(U), ctx};
+  for (const auto &t : terms_) t->cellGlobalResidual(cell, RG);
 }
 
 } // namespace holdfast
