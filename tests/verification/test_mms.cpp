@@ -62,12 +62,13 @@ void Study(const std::string &name, const std::string &base, const std::vector<s
   const double ou = test::Order(err[1].velocity, err[2].velocity),
                op = test::Order(err[1].pressure, err[2].pressure),
                opi = test::Order(err[1].interiorPressure, err[2].interiorPressure);
-  PetscPrintf(PETSC_COMM_WORLD,
-              "%s: L2 velocity %.3e %.3e %.3e  pressure %.3e %.3e %.3e (cells off the boundary %.3e %.3e %.3e)  "
-              "order u %.2f p %.2f (off the boundary %.2f)\n",
-              name.c_str(), err[0].velocity, err[1].velocity, err[2].velocity, err[0].pressure, err[1].pressure,
-              err[2].pressure, err[0].interiorPressure, err[1].interiorPressure, err[2].interiorPressure, ou, op,
-              opi);
+  PetscPrintf(
+      PETSC_COMM_WORLD,
+      "%s: L2 velocity %.3e %.3e %.3e  pressure %.3e %.3e %.3e (cells off the boundary %.3e %.3e %.3e)  "
+      "order u %.2f p %.2f (off the boundary %.2f)\n",
+      name.c_str(), err[0].velocity, err[1].velocity, err[2].velocity, err[0].pressure, err[1].pressure,
+      err[2].pressure, err[0].interiorPressure, err[1].interiorPressure, err[2].interiorPressure, ou, op,
+      opi);
   PetscMPIInt rank;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
   if (!rank) {
