@@ -18,7 +18,6 @@ public:
   FieldSets &operator=(const FieldSets &) = delete;
   ~FieldSets();
   PetscErrorCode create(DM dm, const Layout &layout);
-  IS is(int field) const { return is_[field]; }
   // Every entry of the field in v.
   PetscErrorCode set(Vec v, int field, PetscScalar value) const;
   // Changes Y so that X - Y (hence X - lambda Y for every lambda in (0, 1]) lies in every bounded field's

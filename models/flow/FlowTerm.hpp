@@ -30,9 +30,9 @@ template <class S> struct FlowFace {
 // One cell as the flow's terms see it.
 template <class S> struct FlowCell {
   const CellGeom &c;
-  const S *U, *Udot, *Q;
-  const S *G; // the global unknowns
-  S heavy;    // the heavy phase's fraction
+  const S *U, *Udot, *Q; // Udot and Q are null in cellGlobalResidual: a global row reads the state only
+  const S *G;            // the global unknowns
+  S heavy;               // the heavy phase's fraction
   const StepContext &ctx;
 };
 
@@ -62,6 +62,10 @@ template <class Derived> class FlowTermT : public FlowTerm {
   const Derived &self() const { return static_cast<const Derived &>(*this); }
 
 public:
+  // Defaults for a term without boundary values, face fluxes or global rows of its own.
+  template <class S>
+  void boundaryValuesT(const FaceGeom &, const BoundaryCondition &, const S *, S *) const {}
+  template <class S> void faceFluxT(const FlowFace<S> &, S *) const {}
   template <class S> void cellGlobalResidualT(const FlowCell<S> &, S *) const {}
 #define HOLDFAST_FLOW_TERM_FORWARD(S)                                                                        \
   void boundaryValues(const FaceGeom &f, const BoundaryCondition &bc, const S *UP, S *UB) const override {   \

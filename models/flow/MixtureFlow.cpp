@@ -47,7 +47,6 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
       PetscCall(DisplacementTerm::create(comm, &m->layout_, &m->upwind_, &term));
       m->terms_.push_back(std::move(term));
     }
-    for (const auto &t : m->terms_) m->termDerived_.push_back(t->derivedFields().size());
   }
   PetscCheck(m->layout_.components <= kMaxComponents, comm, PETSC_ERR_SUP,
              "MixtureFlow holds at most %d unknowns", kMaxComponents);
@@ -200,12 +199,13 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
              2 * dim, nbox);
   m->icWaterBoxes_.assign(boxes, boxes + nbox);
   // The hydrostatic start from boxes measures depth along the last axis.
+  const char *phase = m->phase_.c_str();
   PetscCheck(!freeSurface || !hydro || nbox == 0 || (m->body_.axis() == dim - 1 && m->body_.g[dim - 1] < 0) ||
                  m->body_.magnitude() == 0,
              comm, PETSC_ERR_ARG_INCOMP,
              "A hydrostatic start from %s needs gravity along -%c; give the initial %s by -ic_%s_level, or "
              "-ic_hydrostatic 0",
-             icBoxOption.c_str(), "xyz"[dim - 1], m -> phase_.c_str(), m->phase_.c_str());
+             icBoxOption.c_str(), "xyz"[dim - 1], phase, phase);
   m->convection_.kind = (ConvectionKind)convection;
   m->fraction_.scheme = (FractionScheme)fraction;
   m->rhieChow_.transient = rcTransient;
@@ -250,8 +250,8 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
     PetscCallMPI(MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, comm));
     pl.meanVolume = global[0] / global[1];
     m->terms_.push_back(PressureLevelTerm::create(&m->layout_, pl));
-    m->termDerived_.push_back(0);
   }
+  for (const auto &t : m->terms_) m->termDerived_.push_back(t->derivedFields().size());
   *physics = std::move(m);
   return 0;
 }

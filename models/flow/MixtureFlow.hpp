@@ -58,8 +58,6 @@ public:
   int pinnedComponent() const override { return level_.kind == PressureLevelKind::Pin ? ip_ : -1; }
   int gaugedComponent() const override { return level_.kind == PressureLevelKind::Boundary ? -1 : ip_; }
   const ManufacturedSolution &manufactured() const { return mms_; }
-  int pressureIndex() const { return ip_; }
-  int waterIndex() const { return ic_; }
   const MixtureProperties &mixture() const { return mix_; }
   // Initial state of a cell from the -ic_* options (or the manufactured solution at t = 0).
   void initialState(const CellGeom &cell, double *U) const override;
@@ -120,8 +118,8 @@ private:
   bool granular_ = false; // the heavy phase is a rigid-perfectly-plastic soil
   GranularRheology granularRheology_;
   std::string phase_ = "water"; // name of the heavy phase's field and monitors
-  // The terms with fields of their own (granular: the displacement and its elliptic solid velocity), in
-  // the order their fields were added.
+  // The terms with fields of their own (the displacement, its elliptic solid velocity, the mean pressure
+  // level's multiplier), in the order their fields were added.
   std::vector<std::unique_ptr<FlowTerm>> terms_;
   std::vector<size_t> termDerived_; // how many derived fields each term writes
   ManufacturedSolution mms_;

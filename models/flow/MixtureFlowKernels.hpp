@@ -111,7 +111,7 @@ void MixtureFlow::interiorFluxT(const FaceGeom &f, const CellGeom &cl, const Cel
   const bool needL = value(wL) > 1e-15, needR = value(wR) > 1e-15;
   // Phase fraction: compressive face value; the same value sets the face density of the momentum
   // mass flux so that mass and momentum are transported consistently.
-  S rhoConv = rhoF;
+  S rhoConv = rhoF, cf = 0.0;
   if (ic_ >= 0) {
     double dLR[3], dRL[3];
     for (int k = 0; k < dim; ++k) {
@@ -119,7 +119,6 @@ void MixtureFlow::interiorFluxT(const FaceGeom &f, const CellGeom &cl, const Cel
       dRL[k] = -d[k];
     }
     const S absF = (wL * Fv - wR * Fv) / nf; // smooth |F| of the pore velocity for the Courant number
-    S cf = 0.0;
     if (needL)
       cf += wL *
             fraction_.faceValue(cL, cR, &QL[ic_ * dim], dLR, dim, lam, S(absF * (ctx.timeStep / cl.volume)));
@@ -128,9 +127,9 @@ void MixtureFlow::interiorFluxT(const FaceGeom &f, const CellGeom &cl, const Cel
                                      S(absF * (ctx.timeStep / cr.volume)));
     F[ic_] = porous_.fractionFluxScale(nf) * cf * Fv;
     rhoConv = mix_.rho(cf);
-    const FlowFace<S> face{f, UL, UR, QL, QR, false, dist, Fv, wL, cf};
-    for (const auto &t : terms_) t->faceFlux(face, F);
   }
+  const FlowFace<S> face{f, UL, UR, QL, QR, false, dist, Fv, wL, cf};
+  for (const auto &t : terms_) t->faceFlux(face, F);
   const S mdot = faceScale.convection * rhoConv * Fv;
   // Momentum: convection and viscous stress mu (grad u + grad u^T).n with non-orthogonal correction.
   // face viscosity from the cells' (a granular viscosity belongs to a cell's strain rate and pressure)
@@ -179,14 +178,14 @@ void MixtureFlow::boundaryFluxT(const FaceGeom &f, const CellGeom &c, const S *U
   }
   F[ip_] = Fv;
   const bool outflow = value(Fv) >= 0;
-  S rhoConv = rhoP;
+  S rhoConv = rhoP, cf = 0.0;
   if (ic_ >= 0) {
-    const S cf = outflow ? cP : UB[ic_];
+    cf = outflow ? cP : UB[ic_];
     F[ic_] = porous_.fractionFluxScale(m.porosity) * cf * Fv;
     rhoConv = mix_.rho(cf);
-    const FlowFace<S> face{f, UP, UB, QP, QP, true, dperp, Fv, S(0.0), cf};
-    for (const auto &t : terms_) t->faceFlux(face, F);
   }
+  const FlowFace<S> face{f, UP, UB, QP, QP, true, dperp, Fv, S(0.0), cf};
+  for (const auto &t : terms_) t->faceFlux(face, F);
   // Viscous stress: normal derivative from the face value, transposed part from the cell gradient.
   const S mu = mms_.active ? S(mms_.viscosityAt(f.x)) : cellViscosity(c, UP, QP, ctx);
   for (int i = 0; i < dim; ++i) {

@@ -19,9 +19,6 @@ public:
     return t;
   }
 
-  template <class S>
-  void boundaryValuesT(const FaceGeom &, const BoundaryCondition &, const S *, S *) const {}
-  template <class S> void faceFluxT(const FlowFace<S> &, S *) const {}
   template <class S> void cellResidualT(const FlowCell<S> &cell, S *R) const {
     R[ip_] += level_.continuity(cell.c, cell.G[il_]);
   }
