@@ -7,7 +7,7 @@ namespace holdfast {
 
 namespace {
 
-using Creator = PetscErrorCode (*)(MPI_Comm, const Mesh &, std::unique_ptr<Physics> *);
+using Creator = PhysicsCreator;
 
 PetscErrorCode CreateNavierStokes(MPI_Comm comm, const Mesh &mesh, std::unique_ptr<Physics> *physics) {
   return MixtureFlow::create(comm, mesh, MixtureFlow::Kind::SinglePhase, physics);
@@ -44,6 +44,12 @@ PetscErrorCode RegisterProblems() {
 
 } // namespace
 
+PetscErrorCode RegisterPhysics(const char *name, PhysicsCreator create) {
+  PetscCall(RegisterProblems());
+  PetscCall(PetscFunctionListAdd(&problems, name, create));
+  return 0;
+}
+
 PetscErrorCode CreatePhysics(MPI_Comm comm, const Mesh &mesh, std::unique_ptr<Physics> *physics) {
   PetscCall(RegisterProblems());
   char name[256] = "navier-stokes";
@@ -60,7 +66,10 @@ PetscErrorCode CreatePhysics(MPI_Comm comm, const Mesh &mesh, std::unique_ptr<Ph
   if (!create) {
     std::string known;
     for (const auto &p : kProblems) known += std::string(" ") + p.name;
-    SETERRQ(comm, PETSC_ERR_ARG_UNKNOWN_TYPE, "Unknown -holdfast_physics %s; known:%s", name, known.c_str());
+    SETERRQ(comm, PETSC_ERR_ARG_UNKNOWN_TYPE,
+            "Unknown -holdfast_physics %s; known:%s (and any registered by "
+            "RegisterPhysics)",
+            name, known.c_str());
   }
   PetscCall(create(comm, mesh, physics));
   return 0;

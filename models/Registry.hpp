@@ -9,4 +9,9 @@ namespace holdfast {
 
 PetscErrorCode CreatePhysics(MPI_Comm comm, const Mesh &mesh, std::unique_ptr<Physics> *physics);
 
+// Adds a problem to -holdfast_physics from outside the models (as SNESRegister does): a test's own
+// physics, or an application's.
+using PhysicsCreator = PetscErrorCode (*)(MPI_Comm, const Mesh &, std::unique_ptr<Physics> *);
+PetscErrorCode RegisterPhysics(const char *name, PhysicsCreator create);
+
 } // namespace holdfast

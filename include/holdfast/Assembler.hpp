@@ -25,14 +25,19 @@ public:
   PetscErrorCode createMatrix(Mat *J);
 
   // Reconstructed gradients of every cell of a local state (nq*dim per cell, as the kernels' Q).
-  const double *cellGradients(const PetscScalar *U, const StepContext &ctx) {
+  PetscErrorCode cellGradients(const PetscScalar *U, const StepContext &ctx, const double **Q) {
+    PetscCall(loadGlobals(U));
     gradients(U, ctx);
-    return Q_.data();
+    *Q = Q_.data();
+    return 0;
   }
   int numGradientValues() const { return nq_ * dim_; }
 
-  // The global unknowns of a global vector, on every rank.
+  // The global unknowns of a global vector, on every rank; and setting them (the same G on every rank).
   PetscErrorCode globalValues(Vec U, std::vector<double> *G) const;
+  void setGlobalValues(PetscScalar *u, const double *G) const {
+    for (int k = 0; k < ng_ && gOwned_ >= 0; ++k) u[gOwned_ + k] = G[k];
+  }
 
   PetscInt ownedIndex(PetscInt cell) const { return ownedIndex_[cell]; } // into a global vector array
   PetscInt localIndex(PetscInt cell) const { return localIndex_[cell]; } // into a local vector array
@@ -59,13 +64,14 @@ private:
   PetscInt gLocal_ = -1, gOwned_ = -1, gIndex_ = -1;
   std::vector<double> G_;
   std::vector<PetscInt> ownedCells_; // the owned cells in order: the rows of the global-coupling blocks
+  std::vector<PetscInt> ownedOrder_; // per local cell, its place in ownedCells_ (-1: not owned)
   size_t globalCoupling_ = 0;        // where in rowBlock_ the global-coupling values start
   std::vector<PetscInt> localIndex_, ownedIndex_;
   std::vector<std::vector<PetscInt>> neighbours_; // per cell, the other cell of each interior face
   std::vector<double> minv_;                      // per cell and quantity: inverse LSQ matrix (dim x dim)
   std::vector<double> gradientSums_;              // per cell: sum_f w d delta, before the inverse
   std::vector<double> Q_;                         // per cell: nq*dim gradients
-  std::vector<double> dQ_;                        // per cell: (nq*dim) x ((1 + nneigh) * nc)
+  std::vector<double> dQ_; // per cell: (nq*dim) x ((1 + nneigh) * nc + ng), the globals' columns last
   std::vector<size_t> dQOffset_;
   std::vector<std::vector<PetscInt>> stencil_; // per owned cell: the cells its equations depend on, sorted
   // per owned cell: its Jacobian rows over its stencil; then, with global unknowns, per owned cell the

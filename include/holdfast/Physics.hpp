@@ -31,20 +31,25 @@ struct StepContext {
 };
 
 // Signatures shared by the scalar types; see MixtureFlow for what each one means. G holds the global
-// unknowns (Layout::globals of them, the same on every rank): the cell kernels see them, and
-// cellGlobalResidual gives a cell's part of each global equation, which the assembler sums over the mesh.
+// unknowns (Layout::globals of them, the same on every rank): every kernel sees them, seeded for AD like
+// the cells' unknowns, so that a body force of a global (the roll angle of a hull) reaches the balanced
+// differences, the gradients and the fluxes. cellGlobalResidual and boundaryGlobalResidual give a cell's
+// and a boundary face's part of each global equation, which the assembler sums over the mesh; a boundary
+// face's part reads its cell's state and the globals, not gradients.
 #define HOLDFAST_PHYSICS_KERNELS(S, SPEC)                                                                    \
-  virtual void faceDifferences(const FaceGeom &, const S *UL, const S *UR, S *delta) const SPEC;             \
-  virtual void boundaryDifferences(const FaceGeom &, const CellGeom &, const S *UP, const StepContext &,     \
-                                   S *delta) const SPEC;                                                     \
+  virtual void faceDifferences(const FaceGeom &, const S *UL, const S *UR, const S *G, S *delta) const SPEC; \
+  virtual void boundaryDifferences(const FaceGeom &, const CellGeom &, const S *UP, const S *G,              \
+                                   const StepContext &, S *delta) const SPEC;                                \
   virtual void interiorFlux(const FaceGeom &, const CellGeom &, const CellGeom &, const S *UL, const S *UR,  \
-                            const S *QL, const S *QR, const StepContext &, S *F) const SPEC;                 \
-  virtual void boundaryFlux(const FaceGeom &, const CellGeom &, const S *UP, const S *QP,                    \
+                            const S *QL, const S *QR, const S *G, const StepContext &, S *F) const SPEC;     \
+  virtual void boundaryFlux(const FaceGeom &, const CellGeom &, const S *UP, const S *QP, const S *G,        \
                             const StepContext &, S *F) const SPEC;                                           \
   virtual void cellResidual(const CellGeom &, const S *U, const S *Udot, const S *Q, const S *G,             \
                             const StepContext &, S *R) const SPEC;                                           \
   virtual void cellGlobalResidual(const CellGeom &, const S *U, const S *G, const StepContext &, S *RG)      \
       const SPEC;                                                                                            \
+  virtual void boundaryGlobalResidual(const FaceGeom &, const CellGeom &, const S *UP, const S *G,           \
+                                      const StepContext &, S *RG) const SPEC;                                \
   virtual void pinResidual(const CellGeom &, const S *U, const StepContext &, S *R) const SPEC;
 
 class Physics {
@@ -63,8 +68,9 @@ public:
   // Component whose level is a gauge (pinned, or fixed by a mean condition), -1 when boundaries fix it:
   // errors against an exact solution remove its mean difference.
   virtual int gaugedComponent() const { return pinnedComponent(); }
-  // Initial state of a cell.
+  // Initial state of a cell, and of the global unknowns (zero unless the physics says otherwise).
   virtual void initialState(const CellGeom &cell, double *U) const = 0;
+  virtual void initialGlobals(double *) const {}
   // Exact solution at x, t when the scene has one (verification); false otherwise.
   virtual bool exactSolution(const double *, double, double *) const { return false; }
   // Courant number of a cell for a step dt, for the adaptive step (0: the physics has no transport).
@@ -90,23 +96,26 @@ public:
   // Defaults a physics without global unknowns or a gauge row does not write (Derived's own hide them).
   template <class S>
   void cellGlobalResidualT(const CellGeom &, const S *, const S *, const StepContext &, S *) const {}
+  template <class S>
+  void boundaryGlobalResidualT(const FaceGeom &, const CellGeom &, const S *, const S *, const StepContext &,
+                               S *) const {}
   template <class S> void pinResidualT(const CellGeom &, const S *, const StepContext &, S *) const {}
 
 #define HOLDFAST_FORWARD(S)                                                                                  \
-  void faceDifferences(const FaceGeom &f, const S *UL, const S *UR, S *delta) const override {               \
-    self().template faceDifferencesT<S>(f, UL, UR, delta);                                                   \
+  void faceDifferences(const FaceGeom &f, const S *UL, const S *UR, const S *G, S *delta) const override {   \
+    self().template faceDifferencesT<S>(f, UL, UR, G, delta);                                                \
   }                                                                                                          \
-  void boundaryDifferences(const FaceGeom &f, const CellGeom &c, const S *UP, const StepContext &ctx,        \
-                           S *delta) const override {                                                        \
-    self().template boundaryDifferencesT<S>(f, c, UP, ctx, delta);                                           \
+  void boundaryDifferences(const FaceGeom &f, const CellGeom &c, const S *UP, const S *G,                    \
+                           const StepContext &ctx, S *delta) const override {                                \
+    self().template boundaryDifferencesT<S>(f, c, UP, G, ctx, delta);                                        \
   }                                                                                                          \
   void interiorFlux(const FaceGeom &f, const CellGeom &cl, const CellGeom &cr, const S *UL, const S *UR,     \
-                    const S *QL, const S *QR, const StepContext &ctx, S *F) const override {                 \
-    self().template interiorFluxT<S>(f, cl, cr, UL, UR, QL, QR, ctx, F);                                     \
+                    const S *QL, const S *QR, const S *G, const StepContext &ctx, S *F) const override {     \
+    self().template interiorFluxT<S>(f, cl, cr, UL, UR, QL, QR, G, ctx, F);                                  \
   }                                                                                                          \
-  void boundaryFlux(const FaceGeom &f, const CellGeom &c, const S *UP, const S *QP, const StepContext &ctx,  \
-                    S *F) const override {                                                                   \
-    self().template boundaryFluxT<S>(f, c, UP, QP, ctx, F);                                                  \
+  void boundaryFlux(const FaceGeom &f, const CellGeom &c, const S *UP, const S *QP, const S *G,              \
+                    const StepContext &ctx, S *F) const override {                                           \
+    self().template boundaryFluxT<S>(f, c, UP, QP, G, ctx, F);                                               \
   }                                                                                                          \
   void cellResidual(const CellGeom &c, const S *U, const S *Udot, const S *Q, const S *G,                    \
                     const StepContext &ctx, S *R) const override {                                           \
@@ -115,6 +124,10 @@ public:
   void cellGlobalResidual(const CellGeom &c, const S *U, const S *G, const StepContext &ctx, S *RG)          \
       const override {                                                                                       \
     self().template cellGlobalResidualT<S>(c, U, G, ctx, RG);                                                \
+  }                                                                                                          \
+  void boundaryGlobalResidual(const FaceGeom &f, const CellGeom &c, const S *UP, const S *G,                 \
+                              const StepContext &ctx, S *RG) const override {                                \
+    self().template boundaryGlobalResidualT<S>(f, c, UP, G, ctx, RG);                                        \
   }                                                                                                          \
   void pinResidual(const CellGeom &c, const S *U, const StepContext &ctx, S *R) const override {             \
     self().template pinResidualT<S>(c, U, ctx, R);                                                           \

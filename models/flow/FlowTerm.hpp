@@ -20,6 +20,7 @@ namespace holdfast {
 template <class S> struct FlowFace {
   const FaceGeom &f;
   const S *UL, *UR, *QL, *QR;
+  const S *G; // the global unknowns
   bool boundary;
   double normalDistance; // |d| between the cells, d.n from the cell to a boundary face [m]
   S Fv;                  // the Rhie-Chow volume flux [m^3/s]

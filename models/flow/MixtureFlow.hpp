@@ -69,16 +69,17 @@ public:
   double cellCourant(const CellGeom &cell, const double *U, double dt) const override;
   void cellMonitors(const CellGeom &cell, const double *U, double *values) const override;
 
-  template <class S> void faceDifferencesT(const FaceGeom &f, const S *UL, const S *UR, S *delta) const;
   template <class S>
-  void boundaryDifferencesT(const FaceGeom &f, const CellGeom &c, const S *UP, const StepContext &ctx,
-                            S *delta) const;
+  void faceDifferencesT(const FaceGeom &f, const S *UL, const S *UR, const S *G, S *delta) const;
+  template <class S>
+  void boundaryDifferencesT(const FaceGeom &f, const CellGeom &c, const S *UP, const S *G,
+                            const StepContext &ctx, S *delta) const;
   template <class S>
   void interiorFluxT(const FaceGeom &f, const CellGeom &cl, const CellGeom &cr, const S *UL, const S *UR,
-                     const S *QL, const S *QR, const StepContext &ctx, S *F) const;
+                     const S *QL, const S *QR, const S *G, const StepContext &ctx, S *F) const;
   template <class S>
-  void boundaryFluxT(const FaceGeom &f, const CellGeom &c, const S *UP, const S *QP, const StepContext &ctx,
-                     S *F) const;
+  void boundaryFluxT(const FaceGeom &f, const CellGeom &c, const S *UP, const S *QP, const S *G,
+                     const StepContext &ctx, S *F) const;
   template <class S>
   void cellResidualT(const CellGeom &c, const S *U, const S *Udot, const S *Q, const S *G,
                      const StepContext &ctx, S *R) const;

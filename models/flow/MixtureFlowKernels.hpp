@@ -6,7 +6,7 @@
 namespace holdfast {
 
 template <class S>
-void MixtureFlow::faceDifferencesT(const FaceGeom &f, const S *UL, const S *UR, S *delta) const {
+void MixtureFlow::faceDifferencesT(const FaceGeom &f, const S *UL, const S *UR, const S *, S *delta) const {
   const int nc = layout_.components;
   for (int k = 0; k < nc; ++k) delta[k] = UR[k] - UL[k];
   const S rhoF = (1.0 - f.lambda) * mix_.rho(water(UL)) + f.lambda * mix_.rho(water(UR));
@@ -61,7 +61,7 @@ void MixtureFlow::boundaryState(const FaceGeom &f, const CellGeom &c, const S *U
 }
 
 template <class S>
-void MixtureFlow::boundaryDifferencesT(const FaceGeom &f, const CellGeom &c, const S *UP,
+void MixtureFlow::boundaryDifferencesT(const FaceGeom &f, const CellGeom &c, const S *UP, const S *,
                                        const StepContext &ctx, S *delta) const {
   const int nc = layout_.components;
   S UB[kMaxComponents];
@@ -72,7 +72,8 @@ void MixtureFlow::boundaryDifferencesT(const FaceGeom &f, const CellGeom &c, con
 
 template <class S>
 void MixtureFlow::interiorFluxT(const FaceGeom &f, const CellGeom &cl, const CellGeom &cr, const S *UL,
-                                const S *UR, const S *QL, const S *QR, const StepContext &ctx, S *F) const {
+                                const S *UR, const S *QL, const S *QR, const S *G, const StepContext &ctx,
+                                S *F) const {
   const int nc = layout_.components, dim = dim_;
   const double lam = f.lambda, *n = f.n, *d = f.d, dist = f.dist;
   double dhat[3], dn = 0;
@@ -128,7 +129,7 @@ void MixtureFlow::interiorFluxT(const FaceGeom &f, const CellGeom &cl, const Cel
     F[ic_] = porous_.fractionFluxScale(nf) * cf * Fv;
     rhoConv = mix_.rho(cf);
   }
-  const FlowFace<S> face{f, UL, UR, QL, QR, false, dist, Fv, wL, cf};
+  const FlowFace<S> face{f, UL, UR, QL, QR, G, false, dist, Fv, wL, cf};
   for (const auto &t : terms_) t->faceFlux(face, F);
   const S mdot = faceScale.convection * rhoConv * Fv;
   // Momentum: convection and viscous stress mu (grad u + grad u^T).n with non-orthogonal correction.
@@ -148,7 +149,7 @@ void MixtureFlow::interiorFluxT(const FaceGeom &f, const CellGeom &cl, const Cel
 }
 
 template <class S>
-void MixtureFlow::boundaryFluxT(const FaceGeom &f, const CellGeom &c, const S *UP, const S *QP,
+void MixtureFlow::boundaryFluxT(const FaceGeom &f, const CellGeom &c, const S *UP, const S *QP, const S *G,
                                 const StepContext &ctx, S *F) const {
   const int nc = layout_.components, dim = dim_;
   const BoundaryCondition &bc = bcs_[f.region];
@@ -184,7 +185,7 @@ void MixtureFlow::boundaryFluxT(const FaceGeom &f, const CellGeom &c, const S *U
     F[ic_] = porous_.fractionFluxScale(m.porosity) * cf * Fv;
     rhoConv = mix_.rho(cf);
   }
-  const FlowFace<S> face{f, UP, UB, QP, QP, true, dperp, Fv, S(0.0), cf};
+  const FlowFace<S> face{f, UP, UB, QP, QP, G, true, dperp, Fv, S(0.0), cf};
   for (const auto &t : terms_) t->faceFlux(face, F);
   // Viscous stress: normal derivative from the face value, transposed part from the cell gradient.
   const S mu = mms_.active ? S(mms_.viscosityAt(f.x)) : cellViscosity(c, UP, QP, ctx);

@@ -34,25 +34,26 @@ public:
   void cellDerived(const CellGeom &, const double *U, const double *Q, double time,
                    double *out) const override;
 
-  template <class S> void faceDifferencesT(const FaceGeom &, const S *UL, const S *UR, S *delta) const {
+  template <class S>
+  void faceDifferencesT(const FaceGeom &, const S *UL, const S *UR, const S *, S *delta) const {
     for (int k = 0; k < 2; ++k) delta[k] = UR[k] - UL[k];
   }
   template <class S>
-  void boundaryDifferencesT(const FaceGeom &f, const CellGeom &, const S *UP, const StepContext &ctx,
-                            S *delta) const {
+  void boundaryDifferencesT(const FaceGeom &f, const CellGeom &, const S *UP, const S *,
+                            const StepContext &ctx, S *delta) const {
     double ub[2];
     exact(f.x, ctx.time, ub);
     for (int k = 0; k < 2; ++k) delta[k] = ub[k] - UP[k];
   }
   template <class S>
   void interiorFluxT(const FaceGeom &f, const CellGeom &, const CellGeom &, const S *UL, const S *UR,
-                     const S *QL, const S *QR, const StepContext &, S *F) const {
+                     const S *QL, const S *QR, const S *, const StepContext &, S *F) const {
     const double FS = normalFlux(f);
     transport_.faceFlux(S(FS), UL, UR, QL, QR, f, S(FS > 0 ? 1.0 : 0.0), 2, F);
   }
   template <class S>
-  void boundaryFluxT(const FaceGeom &f, const CellGeom &, const S *UP, const S *, const StepContext &ctx,
-                     S *F) const {
+  void boundaryFluxT(const FaceGeom &f, const CellGeom &, const S *UP, const S *, const S *,
+                     const StepContext &ctx, S *F) const {
     const double FS = normalFlux(f);
     double ub[2];
     exact(f.x, ctx.time, ub);

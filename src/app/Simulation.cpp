@@ -71,11 +71,14 @@ PetscErrorCode Simulation::setUp(MPI_Comm comm) {
 
   PetscCall(DMCreateGlobalVector(mesh_.dm, &U_));
   PetscCall(PetscObjectSetName((PetscObject)U_, "state"));
-  PetscCall(VecSet(U_, 0.0)); // the global unknowns start at zero
+  PetscCall(VecSet(U_, 0.0));
   PetscScalar *u;
   PetscCall(VecGetArray(U_, &u));
   for (PetscInt c = 0; c < mesh_.numCells; ++c)
     if (assembler_->ownedIndex(c) >= 0) physics_->initialState(mesh_.cells[c], &u[assembler_->ownedIndex(c)]);
+  std::vector<double> G(physics_->layout().globals, 0.0);
+  physics_->initialGlobals(G.data());
+  assembler_->setGlobalValues(u, G.data());
   PetscCall(VecRestoreArray(U_, &u));
   PetscCall(setUpSolver());
   return 0;

@@ -35,13 +35,15 @@ void invertSymmetric(int dim, double *M, double *Minv) {
 }
 
 // Local dense block of a face or cell contribution: rows = nc equations of one cell, columns =
-// every unknown of a small list of cells.
+// every unknown of a small list of cells, and the ng global unknowns.
 struct Block {
   std::vector<PetscInt> cells;
-  std::vector<double> values; // row-major nc x (cells.size() * nc)
-  int nc = 0;
-  void reset(int ncomp) {
+  std::vector<double> values;  // row-major nc x (cells.size() * nc)
+  std::vector<double> globals; // row-major nc x ng
+  int nc = 0, ng = 0;
+  void reset(int ncomp, int nglobal) {
     nc = ncomp;
+    ng = nglobal;
     cells.clear();
   }
   int position(PetscInt cell) {
@@ -50,8 +52,12 @@ struct Block {
     cells.push_back(cell);
     return (int)cells.size() - 1;
   }
-  void zero() { values.assign((size_t)nc * cells.size() * nc, 0.0); }
+  void zero() {
+    values.assign((size_t)nc * cells.size() * nc, 0.0);
+    globals.assign((size_t)nc * ng, 0.0);
+  }
   double &at(int row, int pos, int comp) { return values[(size_t)row * cells.size() * nc + pos * nc + comp]; }
+  double &global(int row, int k) { return globals[(size_t)row * ng + k]; }
 };
 
 // -log_view events: where the Jacobian's time goes.
@@ -94,6 +100,7 @@ PetscErrorCode Assembler::setUp() {
     localIndex_[c] = off;
     if (mesh_.level[c] == 0) ownedIndex_[c] = goff - rstart;
   }
+  ng_ = phys_.layout().globals;
   neighbours_.assign(n, {});
   minv_.assign((size_t)n * nq_ * dim_ * dim_, 0.0);
   dQOffset_.assign(n + 1, 0);
@@ -114,7 +121,8 @@ PetscErrorCode Assembler::setUp() {
         invertSymmetric(dim_, &M[q * dim_ * dim_], &minv_[((size_t)c * nq_ + q) * dim_ * dim_]);
     }
     dQOffset_[c + 1] =
-        dQOffset_[c] + (mesh_.level[c] <= 1 ? (size_t)nq_ * dim_ * (1 + neighbours_[c].size()) * nc_ : 0);
+        dQOffset_[c] +
+        (mesh_.level[c] <= 1 ? (size_t)nq_ * dim_ * ((1 + neighbours_[c].size()) * nc_ + ng_) : 0);
   }
   Q_.assign((size_t)n * nq_ * dim_, 0.0);
   dQ_.assign(dQOffset_[n], 0.0);
@@ -124,7 +132,6 @@ PetscErrorCode Assembler::setUp() {
   for (PetscInt c = 0; c < n; ++c) localMax = std::max(localMax, (unsigned long)neighbours_[c].size());
   PetscCallMPI(MPI_Allreduce(&localMax, &maxNeighbours, 1, MPI_UNSIGNED_LONG, MPI_MAX,
                              PetscObjectComm((PetscObject)dm)));
-  ng_ = phys_.layout().globals;
   // A face is differentiated with respect to the gradients its flux reads only (Physics::fluxReadsGradient),
   // a cell with respect to all of its own.
   fluxGradients_.clear();
@@ -133,8 +140,8 @@ PetscErrorCode Assembler::setUp() {
     cellGradients_.push_back(m);
     if (phys_.fluxReadsGradient(m / dim_)) fluxGradients_.push_back(m);
   }
-  const int seeds = std::max(
-      {2 * (nc_ + (int)fluxGradients_.size()), 2 * nc_ + nq_ * dim_ + ng_, (int)(1 + maxNeighbours) * nc_});
+  const int seeds = std::max({2 * (nc_ + (int)fluxGradients_.size()) + ng_, 2 * nc_ + nq_ * dim_ + ng_,
+                              (int)(1 + maxNeighbours) * nc_ + ng_});
   wide_ = seeds > kMaxDerivatives;
   PetscCall(PetscInfo(NULL, "holdfast: %d derivatives per local stencil, %s\n", seeds,
                       wide_ ? "ADRealWide" : "ADReal"));
@@ -156,8 +163,12 @@ PetscErrorCode Assembler::setUp() {
     rowOffset_[c + 1] = rowOffset_[c] + stencil_[c].size() * nc_ * nc_;
   }
   ownedCells_.clear();
+  ownedOrder_.assign(n, -1);
   for (PetscInt c = 0; c < n; ++c)
-    if (ownedIndex_[c] >= 0) ownedCells_.push_back(c);
+    if (ownedIndex_[c] >= 0) {
+      ownedOrder_[c] = (PetscInt)ownedCells_.size();
+      ownedCells_.push_back(c);
+    }
   G_.assign(ng_, 0.0);
   if (ng_ > 0) {
     PetscInt goff = 0;
@@ -225,9 +236,9 @@ void Assembler::gradients(const PetscScalar *U, const StepContext &ctx) {
   for (const FaceGeom &f : mesh_.faces) {
     const double w = 1.0 / (f.dist * f.dist);
     if (f.right >= 0)
-      phys_.faceDifferences(f, cellState(U, f.left), cellState(U, f.right), delta.data());
+      phys_.faceDifferences(f, cellState(U, f.left), cellState(U, f.right), G_.data(), delta.data());
     else
-      phys_.boundaryDifferences(f, mesh_.cells[f.left], cellState(U, f.left), ctx, delta.data());
+      phys_.boundaryDifferences(f, mesh_.cells[f.left], cellState(U, f.left), G_.data(), ctx, delta.data());
     for (int s = 0; s < 2; ++s) {
       const PetscInt c = s ? f.right : f.left;
       if (c < 0 || mesh_.level[c] > 1) continue;
@@ -253,12 +264,14 @@ void Assembler::gradients(const PetscScalar *U, const StepContext &ctx) {
 template <class AD> void Assembler::gradientDerivatives(const PetscScalar *U, const StepContext &ctx) {
   const PetscInt n = mesh_.numCells;
   const int qd = nq_ * dim_;
-  std::vector<AD> UP(nc_), UN(nc_), delta(nq_), acc(qd);
+  std::vector<AD> UP(nc_), UN(nc_), GA(ng_), delta(nq_), acc(qd);
   for (PetscInt c = 0; c < n; ++c) {
     if (mesh_.level[c] > 1) continue;
-    const int nvar = (int)(1 + neighbours_[c].size()) * nc_;
+    // seeds: the cell's unknowns, its neighbours', the globals
+    const int g0 = (int)(1 + neighbours_[c].size()) * nc_, nvar = g0 + ng_;
     const double *u = cellState(U, c);
     for (int k = 0; k < nc_; ++k) UP[k] = AD(nvar, k, u[k]);
+    for (int k = 0; k < ng_; ++k) GA[k] = AD(nvar, g0 + k, G_[k]);
     for (auto &a : acc) a = AD(nvar, 0.0);
     int j = 0;
     for (int id : mesh_.cellFaces[c]) {
@@ -269,11 +282,11 @@ template <class AD> void Assembler::gradientDerivatives(const PetscScalar *U, co
         const double *un = cellState(U, f.left == c ? f.right : f.left);
         for (int k = 0; k < nc_; ++k) UN[k] = AD(nvar, j * nc_ + k, un[k]);
         if (f.left == c)
-          phys_.faceDifferences(f, UP.data(), UN.data(), delta.data());
+          phys_.faceDifferences(f, UP.data(), UN.data(), GA.data(), delta.data());
         else
-          phys_.faceDifferences(f, UN.data(), UP.data(), delta.data());
+          phys_.faceDifferences(f, UN.data(), UP.data(), GA.data(), delta.data());
       } else
-        phys_.boundaryDifferences(f, mesh_.cells[c], UP.data(), ctx, delta.data());
+        phys_.boundaryDifferences(f, mesh_.cells[c], UP.data(), GA.data(), ctx, delta.data());
       for (int q = 0; q < nq_; ++q) {
         if (f.right < 0 && !phys_.boundaryInGradient(q, f.region)) continue;
         for (int k = 0; k < dim_; ++k) acc[q * dim_ + k] += w * f.d[k] * delta[q];
@@ -307,9 +320,10 @@ PetscErrorCode Assembler::residual(const StepContext &ctx, const PetscScalar *U,
     if (!ownL && !ownR) continue;
     if (Rr >= 0)
       phys_.interiorFlux(f, mesh_.cells[L], mesh_.cells[Rr], cellState(U, L), cellState(U, Rr),
-                         &Q_[(size_t)L * qd], &Q_[(size_t)Rr * qd], ctx, flux.data());
+                         &Q_[(size_t)L * qd], &Q_[(size_t)Rr * qd], G_.data(), ctx, flux.data());
     else
-      phys_.boundaryFlux(f, mesh_.cells[L], cellState(U, L), &Q_[(size_t)L * qd], ctx, flux.data());
+      phys_.boundaryFlux(f, mesh_.cells[L], cellState(U, L), &Q_[(size_t)L * qd], G_.data(), ctx,
+                         flux.data());
     for (int k = 0; k < nc_; ++k) {
       if (ownL) F[ownedIndex_[L] + k] += flux[k];
       if (ownR) F[ownedIndex_[Rr] + k] -= flux[k];
@@ -321,11 +335,17 @@ PetscErrorCode Assembler::residual(const StepContext &ctx, const PetscScalar *U,
                        ctx, R.data());
     for (int k = 0; k < nc_; ++k) F[ownedIndex_[c] + k] += R[k];
   }
-  if (ng_ > 0) { // the global rows: sums over the cells of all ranks, on the first
+  if (ng_ > 0) { // the global rows: sums over the cells and boundary faces of all ranks, on the first
     std::vector<double> rg(ng_), sum(ng_, 0.0), total(ng_);
     for (PetscInt c : ownedCells_) {
       std::fill(rg.begin(), rg.end(), 0.0);
       phys_.cellGlobalResidual(mesh_.cells[c], cellState(U, c), G_.data(), ctx, rg.data());
+      for (int k = 0; k < ng_; ++k) sum[k] += rg[k];
+    }
+    for (const FaceGeom &f : mesh_.faces) {
+      if (f.right >= 0 || ownedIndex_[f.left] < 0) continue;
+      std::fill(rg.begin(), rg.end(), 0.0);
+      phys_.boundaryGlobalResidual(f, mesh_.cells[f.left], cellState(U, f.left), G_.data(), ctx, rg.data());
       for (int k = 0; k < ng_; ++k) sum[k] += rg[k];
     }
     PetscCallMPI(MPI_Reduce(sum.data(), total.data(), ng_, MPI_DOUBLE, MPI_SUM, 0,
@@ -355,6 +375,9 @@ PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, con
   PetscCall(PetscLogEventEnd(kGradientAD, 0, 0, 0, 0));
   const int qd = nq_ * dim_;
   std::fill(rowBlock_.begin(), rowBlock_.end(), 0.0);
+  // The global-coupling blocks, in the tail of rowBlock_ (see createMatrix).
+  double *cellGlobal = &rowBlock_[globalCoupling_], *globalRow = cellGlobal + ownedCells_.size() * nc_ * ng_,
+         *globalGlobal = globalRow + ownedCells_.size() * ng_ * nc_;
   Block blk;
   std::vector<AD> UL(nc_), UR(nc_), QL(qd), QR(qd), Fad(nc_), Udad(nc_), GA(ng_), RG(ng_);
   std::vector<int> pos;
@@ -364,11 +387,19 @@ PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, con
     blk.position(c);
     for (PetscInt nb : neighbours_[c]) blk.position(nb);
   };
-  // Adds d(contribution)/d(gradients of c) * d(gradients of c)/d(unknowns) to the block.
+  // The globals seeded at g0, g0 + 1, ...
+  auto seedGlobals = [&](int nvar, int g0) {
+    for (int k = 0; k < ng_; ++k) GA[k] = AD(nvar, g0 + k, G_[k]);
+  };
+  auto addGlobalColumns = [&](int g0) {
+    for (int r = 0; r < nc_; ++r)
+      for (int k = 0; k < ng_; ++k) blk.global(r, k) += Fad[r].dx(g0 + k);
+  };
+  // Adds d(contribution)/d(gradients of c) * d(gradients of c)/d(unknowns, globals) to the block.
   // entries: the gradient entries seeded, at seed0, seed0 + 1, ...
   auto chainGradients = [&](PetscInt c, int seed0, const std::vector<int> &entries) {
     const size_t ns = 1 + neighbours_[c].size();
-    const int nvar = (int)ns * nc_;
+    const int nvar = (int)ns * nc_ + ng_;
     const double *dq = &dQ_[dQOffset_[c]];
     pos.resize(ns);
     pos[0] = blk.position(c);
@@ -381,9 +412,11 @@ PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, con
         const double *row = &dq[(size_t)m * nvar];
         for (size_t s = 0; s < ns; ++s)
           for (int j = 0; j < nc_; ++j) blk.at(r, pos[s], j) += a * row[s * nc_ + j];
+        for (int k = 0; k < ng_; ++k) blk.global(r, k) += a * row[ns * nc_ + k];
       }
   };
-  // Adds sign * block to the rows of owned cell c, kept densely over c's stencil until the end.
+  // Adds sign * block to the rows of owned cell c, kept densely over c's stencil (and the globals'
+  // columns) until the end.
   auto insert = [&](PetscInt c, double sign) -> PetscErrorCode {
     if (ownedIndex_[c] < 0) return 0;
     const std::vector<PetscInt> &st = stencil_[c];
@@ -394,6 +427,9 @@ PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, con
       for (int r = 0; r < nc_; ++r)
         for (int j = 0; j < nc_; ++j) rowsOfC[r * width + p * nc_ + j] += sign * blk.at(r, (int)s, j);
     }
+    double *globalsOfC = cellGlobal + (size_t)ownedOrder_[c] * nc_ * ng_;
+    for (int r = 0; r < nc_; ++r)
+      for (int k = 0; k < ng_; ++k) globalsOfC[r * ng_ + k] += sign * blk.global(r, k);
     return 0;
   };
 
@@ -402,10 +438,11 @@ PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, con
     const PetscInt L = f.left, R = f.right;
     const bool ownL = ownedIndex_[L] >= 0, ownR = R >= 0 && ownedIndex_[R] >= 0;
     if (!ownL && !ownR) continue;
-    blk.reset(nc_);
+    blk.reset(nc_, ng_);
     const double *uL = cellState(U, L);
+    const int nq = (int)fluxGradients_.size();
     if (R >= 0) {
-      const int nq = (int)fluxGradients_.size(), nvar = 2 * (nc_ + nq);
+      const int g0 = 2 * (nc_ + nq), nvar = g0 + ng_;
       const double *uR = cellState(U, R);
       for (int k = 0; k < nc_; ++k) {
         UL[k] = AD(nvar, k, uL[k]);
@@ -420,8 +457,9 @@ PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, con
         QL[m] = AD(nvar, 2 * nc_ + e, Q_[(size_t)L * qd + m]);
         QR[m] = AD(nvar, 2 * nc_ + nq + e, Q_[(size_t)R * qd + m]);
       }
-      phys_.interiorFlux(f, mesh_.cells[L], mesh_.cells[R], UL.data(), UR.data(), QL.data(), QR.data(), ctx,
-                         Fad.data());
+      seedGlobals(nvar, g0);
+      phys_.interiorFlux(f, mesh_.cells[L], mesh_.cells[R], UL.data(), UR.data(), QL.data(), QR.data(),
+                         GA.data(), ctx, Fad.data());
       registerStencil(L);
       registerStencil(R);
       blk.zero();
@@ -431,28 +469,40 @@ PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, con
           blk.at(r, pL, j) += Fad[r].dx(j);
           blk.at(r, pR, j) += Fad[r].dx(nc_ + j);
         }
+      addGlobalColumns(g0);
       chainGradients(L, 2 * nc_, fluxGradients_);
       chainGradients(R, 2 * nc_ + nq, fluxGradients_);
     } else {
-      const int nq = (int)fluxGradients_.size(), nvar = nc_ + nq;
+      const int g0 = nc_ + nq, nvar = g0 + ng_;
       for (int k = 0; k < nc_; ++k) UL[k] = AD(nvar, k, uL[k]);
       for (int m = 0; m < qd; ++m) QL[m] = AD(Q_[(size_t)L * qd + m]);
       for (int e = 0; e < nq; ++e)
         QL[fluxGradients_[e]] = AD(nvar, nc_ + e, Q_[(size_t)L * qd + fluxGradients_[e]]);
-      phys_.boundaryFlux(f, mesh_.cells[L], UL.data(), QL.data(), ctx, Fad.data());
+      seedGlobals(nvar, g0);
+      phys_.boundaryFlux(f, mesh_.cells[L], UL.data(), QL.data(), GA.data(), ctx, Fad.data());
       registerStencil(L);
       blk.zero();
       for (int r = 0; r < nc_; ++r)
         for (int j = 0; j < nc_; ++j) blk.at(r, 0, j) += Fad[r].dx(j);
+      addGlobalColumns(g0);
       chainGradients(L, nc_, fluxGradients_);
+      if (ng_ > 0 && ownL) { // this face's part of the global rows: its cell's unknowns and the globals
+        const int nv = nc_ + ng_;
+        for (int k = 0; k < nc_; ++k) UL[k] = AD(nv, k, uL[k]);
+        seedGlobals(nv, nc_);
+        for (auto &r : RG) r = 0.0;
+        phys_.boundaryGlobalResidual(f, mesh_.cells[L], UL.data(), GA.data(), ctx, RG.data());
+        const size_t o = ownedOrder_[L];
+        for (int g = 0; g < ng_; ++g) {
+          for (int j = 0; j < nc_; ++j) globalRow[(o * ng_ + g) * nc_ + j] += RG[g].dx(j);
+          for (int l = 0; l < ng_; ++l) globalGlobal[g * ng_ + l] += RG[g].dx(nc_ + l);
+        }
+      }
     }
     PetscCall(insert(L, 1.0));
     if (R >= 0) PetscCall(insert(R, -1.0));
   }
 
-  // The global-coupling blocks, in the tail of rowBlock_ (see createMatrix).
-  double *cellGlobal = &rowBlock_[globalCoupling_], *globalRow = cellGlobal + ownedCells_.size() * nc_ * ng_,
-         *globalGlobal = globalRow + ownedCells_.size() * ng_ * nc_;
   for (size_t o = 0; o < ownedCells_.size(); ++o) {
     const PetscInt c = ownedCells_[o];
     const int nvar = 2 * nc_ + qd + ng_, g0 = 2 * nc_ + qd;
@@ -462,32 +512,28 @@ PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, con
       Udad[k] = AD(nvar, nc_ + k, ud[k]);
     }
     for (int m = 0; m < qd; ++m) QL[m] = AD(nvar, 2 * nc_ + m, Q_[(size_t)c * qd + m]);
-    for (int k = 0; k < ng_; ++k) GA[k] = AD(nvar, g0 + k, G_[k]);
+    seedGlobals(nvar, g0);
     phys_.cellResidual(mesh_.cells[c], UL.data(), Udad.data(), QL.data(), GA.data(), ctx, Fad.data());
-    blk.reset(nc_);
+    blk.reset(nc_, ng_);
     registerStencil(c);
     blk.zero();
     for (int r = 0; r < nc_; ++r)
       for (int j = 0; j < nc_; ++j) blk.at(r, 0, j) += Fad[r].dx(j) + shift * Fad[r].dx(nc_ + j);
+    addGlobalColumns(g0);
     chainGradients(c, 2 * nc_, cellGradients_);
     PetscCall(insert(c, 1.0));
     if (!ng_) continue;
-    for (int r = 0; r < nc_; ++r)
-      for (int k = 0; k < ng_; ++k) cellGlobal[(o * nc_ + r) * ng_ + k] = Fad[r].dx(g0 + k);
     // this cell's part of the global rows: its own unknowns and the globals
     const int nv = nc_ + ng_;
     for (int k = 0; k < nc_; ++k) UL[k] = AD(nv, k, u[k]);
-    for (int k = 0; k < ng_; ++k) {
-      GA[k] = AD(nv, nc_ + k, G_[k]);
-      RG[k] = 0.0;
-    }
+    seedGlobals(nv, nc_);
+    for (auto &r : RG) r = 0.0;
     phys_.cellGlobalResidual(mesh_.cells[c], UL.data(), GA.data(), ctx, RG.data());
     for (int g = 0; g < ng_; ++g) {
-      for (int j = 0; j < nc_; ++j) globalRow[(o * ng_ + g) * nc_ + j] = RG[g].dx(j);
+      for (int j = 0; j < nc_; ++j) globalRow[(o * ng_ + g) * nc_ + j] += RG[g].dx(j);
       for (int l = 0; l < ng_; ++l) globalGlobal[g * ng_ + l] += RG[g].dx(nc_ + l);
     }
   }
-
   PetscCall(PetscLogEventEnd(kFluxAD, 0, 0, 0, 0));
   if (pinCell_ >= 0) {
     // The gauge row replaces the pinned component's equation.

@@ -20,7 +20,8 @@ PetscErrorCode WriteSnapshot(const Mesh &mesh, const Physics &physics, Assembler
   PetscCall(VecGetArrayRead(Ul, &ul));
   StepContext ctx;
   ctx.time = time;
-  const double *Q = nd ? assembler.cellGradients(ul, ctx) : nullptr;
+  const double *Q = nullptr;
+  if (nd) PetscCall(assembler.cellGradients(ul, ctx, &Q));
   const int qd = assembler.numGradientValues();
   for (PetscInt c = 0; c < mesh.numCells; ++c) {
     const PetscInt o = assembler.ownedIndex(c);

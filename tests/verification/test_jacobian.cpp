@@ -1,6 +1,8 @@
 // The AD Jacobian is the derivative of the residual: J v against central differences of F along a
 // random direction v, on Cartesian and distorted meshes, single- and two-phase, on any rank count.
 #include "../support/Scene.hpp"
+#include "models/Registry.hpp"
+#include <cmath>
 #include <gtest/gtest.h>
 
 using namespace holdfast;
@@ -58,7 +60,90 @@ const std::string kColumn =
     "-ic_water_box 0,0.057,0,0.114 -ic_velocity 0.05,0.02 -holdfast_dt 1e-3 -holdfast_time_end 0.004 "
     "-holdfast_output out/test_jacobian -pc_type lu ";
 
+// A physics made to reach every path of the globals through the assembler: a scalar phi and two global
+// unknowns a that enter the face differences (so the gradients), the interior and boundary fluxes, the
+// cell residual, and both a sum over the cells and a sum over the boundary faces of the global rows.
+// None of it is physics; each term is smooth and nonlinear, so a missing chain-rule path shows.
+class GlobalCoupling : public PhysicsT<GlobalCoupling> {
+public:
+  static PetscErrorCode create(MPI_Comm, const Mesh &mesh, std::unique_ptr<Physics> *physics) {
+    auto m = std::make_unique<GlobalCoupling>();
+    m->layout_.dim = mesh.dim;
+    m->layout_.add("phi", 1, FieldRole::Fraction);
+    m->layout_.addGlobal("a", 2, false);
+    *physics = std::move(m);
+    return 0;
+  }
+  const Layout &layout() const override { return layout_; }
+  int numGradients() const override { return 1; }
+  bool boundaryInGradient(int, int) const override { return true; }
+  void initialState(const CellGeom &c, double *U) const override {
+    U[0] = 1 + 0.3 * std::sin(3 * c.x[0]) * std::cos(2 * c.x[1]);
+  }
+  void initialGlobals(double *G) const override {
+    G[0] = 0.7;
+    G[1] = -0.4;
+  }
+  template <class S>
+  void faceDifferencesT(const FaceGeom &f, const S *UL, const S *UR, const S *G, S *d) const {
+    d[0] = UR[0] - UL[0] + G[0] * G[1] * f.d[0] + G[1] * f.d[1];
+  }
+  template <class S>
+  void boundaryDifferencesT(const FaceGeom &f, const CellGeom &, const S *UP, const S *G, const StepContext &,
+                            S *d) const {
+    d[0] = std::sin(f.x[0]) * (1.0 + G[0] * G[0]) - UP[0];
+  }
+  template <class S>
+  void interiorFluxT(const FaceGeom &f, const CellGeom &, const CellGeom &, const S *UL, const S *UR,
+                     const S *QL, const S *QR, const S *G, const StepContext &, S *F) const {
+    const S uf = 0.5 * (UL[0] + UR[0]), qf = (1 - f.lambda) * QL[0] + f.lambda * QR[0];
+    F[0] = f.area * ((G[0] * f.n[0] + G[1] * f.n[1]) * uf * uf - 0.1 * (UR[0] - UL[0]) / f.dist +
+                     0.05 * G[1] * qf * f.n[0]);
+  }
+  template <class S>
+  void boundaryFluxT(const FaceGeom &f, const CellGeom &, const S *UP, const S *QP, const S *G,
+                     const StepContext &, S *F) const {
+    F[0] = f.area * ((G[0] * f.n[0] + G[1] * f.n[1]) * UP[0] + 0.05 * G[0] * QP[1]);
+  }
+  template <class S>
+  void cellResidualT(const CellGeom &c, const S *U, const S *Udot, const S *Q, const S *G,
+                     const StepContext &, S *R) const {
+    R[0] = c.volume * (Udot[0] + G[0] * U[0] * U[0] + 0.1 * Q[0] * G[1] + Q[1]);
+  }
+  template <class S>
+  void cellGlobalResidualT(const CellGeom &c, const S *U, const S *G, const StepContext &, S *RG) const {
+    RG[0] += c.volume * (U[0] * U[0] + G[0]);
+    RG[1] += c.volume * (G[1] * G[0] * U[0] + G[1]);
+  }
+  template <class S>
+  void boundaryGlobalResidualT(const FaceGeom &f, const CellGeom &, const S *UP, const S *G,
+                               const StepContext &, S *RG) const {
+    RG[0] += f.area * UP[0] * G[1];
+    RG[1] += f.area * UP[0] * UP[0] * (1.0 + G[0]);
+  }
+
+private:
+  Layout layout_;
+};
+
 } // namespace
+
+TEST(Jacobian, GlobalsInEveryKernel) {
+  // The globals' columns through the face differences and the gradients' chain rule, the fluxes and the
+  // cells; their rows from the cells and the boundary faces.
+  ASSERT_EQ(RegisterPhysics("global-coupling", GlobalCoupling::create), 0);
+  auto sim =
+      test::Scene("-holdfast_physics global-coupling -dm_plex_box_faces 7,5 -holdfast_mesh_distortion 0.2 "
+                  "-holdfast_dt 0.1 -holdfast_time_end 0.1 -holdfast_output out/test_jacobian -pc_type lu",
+                  false);
+  std::vector<double> G;
+  sim->assembler().globalValues(sim->solution(), &G);
+  ASSERT_EQ(G.size(), 2u);
+  EXPECT_EQ(G[0], 0.7); // initialGlobals reached the state
+  const double e = DirectionalError(*sim);
+  PetscPrintf(PETSC_COMM_WORLD, "globals in every kernel: relative error %g\n", e);
+  EXPECT_LT(e, 1e-7);
+}
 
 TEST(Jacobian, CavityEveryConvectionScheme) {
   for (const char *scheme : {"uds", "cds", "blend", "quick"}) {
