@@ -26,7 +26,7 @@ public:
 
   // Reconstructed gradients of every cell of a local state (nq*dim per cell, as the kernels' Q).
   PetscErrorCode cellGradients(const PetscScalar *U, const StepContext &ctx, const double **Q) {
-    PetscCall(loadGlobals(U));
+    PetscCall(loadGlobals(U, nullptr));
     gradients(U, ctx);
     *Q = Q_.data();
     return 0;
@@ -50,7 +50,8 @@ private:
   PetscErrorCode jacobianT(const StepContext &ctx, PetscReal shift, const PetscScalar *U,
                            const PetscScalar *Udot, Mat J);
   const double *cellState(const PetscScalar *U, PetscInt c) const { return &U[localIndex_[c]]; }
-  PetscErrorCode loadGlobals(const PetscScalar *U); // G_ from a local state, on every rank
+  // G_ from a local state and the rates from a global vector's array (null: zero), on every rank
+  PetscErrorCode loadGlobals(const PetscScalar *U, const PetscScalar *Udot);
 
   Mesh &mesh_;
   Physics &phys_;
@@ -59,7 +60,8 @@ private:
   bool wide_ = false;     // the stencil needs more derivatives than ADReal holds: ADRealWide
   std::vector<int> fluxGradients_, cellGradients_; // gradient entries (q * dim + k) seeded at faces, cells
   // Global unknowns: ng_ of them, held by the first rank at local offset gLocal_ and owned offset gOwned_
-  // (-1 elsewhere), global index gIndex_ everywhere; their values G_, broadcast at each evaluation.
+  // (-1 elsewhere), global index gIndex_ everywhere; their values and rates G_ (2 ng_), broadcast at each
+  // evaluation.
   int ng_ = 0;
   PetscInt gLocal_ = -1, gOwned_ = -1, gIndex_ = -1;
   std::vector<double> G_;

@@ -33,9 +33,11 @@ struct StepContext {
 // Signatures shared by the scalar types; see MixtureFlow for what each one means. G holds the global
 // unknowns (Layout::globals of them, the same on every rank): every kernel sees them, seeded for AD like
 // the cells' unknowns, so that a body force of a global (the roll angle of a hull) reaches the balanced
-// differences, the gradients and the fluxes. cellGlobalResidual and boundaryGlobalResidual give a cell's
-// and a boundary face's part of each global equation, which the assembler sums over the mesh; a boundary
-// face's part reads its cell's state and the globals, not gradients.
+// differences, the gradients and the fluxes; the cells see their rates Gdot too (an angular
+// acceleration). cellGlobalResidual and boundaryGlobalResidual give a cell's and a boundary face's part
+// of each global equation, which the assembler sums over the mesh (a boundary face's part reads its cell's
+// state and the globals, not gradients), and globalResidual the part that is no sum (a hull's own
+// equation of motion), added once.
 #define HOLDFAST_PHYSICS_KERNELS(S, SPEC)                                                                    \
   virtual void faceDifferences(const FaceGeom &, const S *UL, const S *UR, const S *G, S *delta) const SPEC; \
   virtual void boundaryDifferences(const FaceGeom &, const CellGeom &, const S *UP, const S *G,              \
@@ -45,11 +47,12 @@ struct StepContext {
   virtual void boundaryFlux(const FaceGeom &, const CellGeom &, const S *UP, const S *QP, const S *G,        \
                             const StepContext &, S *F) const SPEC;                                           \
   virtual void cellResidual(const CellGeom &, const S *U, const S *Udot, const S *Q, const S *G,             \
-                            const StepContext &, S *R) const SPEC;                                           \
+                            const S *Gdot, const StepContext &, S *R) const SPEC;                            \
   virtual void cellGlobalResidual(const CellGeom &, const S *U, const S *G, const StepContext &, S *RG)      \
       const SPEC;                                                                                            \
   virtual void boundaryGlobalResidual(const FaceGeom &, const CellGeom &, const S *UP, const S *G,           \
                                       const StepContext &, S *RG) const SPEC;                                \
+  virtual void globalResidual(const S *G, const S *Gdot, const StepContext &, S *RG) const SPEC;             \
   virtual void pinResidual(const CellGeom &, const S *U, const StepContext &, S *R) const SPEC;
 
 class Physics {
@@ -99,6 +102,7 @@ public:
   template <class S>
   void boundaryGlobalResidualT(const FaceGeom &, const CellGeom &, const S *, const S *, const StepContext &,
                                S *) const {}
+  template <class S> void globalResidualT(const S *, const S *, const StepContext &, S *) const {}
   template <class S> void pinResidualT(const CellGeom &, const S *, const StepContext &, S *) const {}
 
 #define HOLDFAST_FORWARD(S)                                                                                  \
@@ -117,9 +121,9 @@ public:
                     const StepContext &ctx, S *F) const override {                                           \
     self().template boundaryFluxT<S>(f, c, UP, QP, G, ctx, F);                                               \
   }                                                                                                          \
-  void cellResidual(const CellGeom &c, const S *U, const S *Udot, const S *Q, const S *G,                    \
+  void cellResidual(const CellGeom &c, const S *U, const S *Udot, const S *Q, const S *G, const S *Gdot,     \
                     const StepContext &ctx, S *R) const override {                                           \
-    self().template cellResidualT<S>(c, U, Udot, Q, G, ctx, R);                                              \
+    self().template cellResidualT<S>(c, U, Udot, Q, G, Gdot, ctx, R);                                        \
   }                                                                                                          \
   void cellGlobalResidual(const CellGeom &c, const S *U, const S *G, const StepContext &ctx, S *RG)          \
       const override {                                                                                       \
@@ -128,6 +132,9 @@ public:
   void boundaryGlobalResidual(const FaceGeom &f, const CellGeom &c, const S *UP, const S *G,                 \
                               const StepContext &ctx, S *RG) const override {                                \
     self().template boundaryGlobalResidualT<S>(f, c, UP, G, ctx, RG);                                        \
+  }                                                                                                          \
+  void globalResidual(const S *G, const S *Gdot, const StepContext &ctx, S *RG) const override {             \
+    self().template globalResidualT<S>(G, Gdot, ctx, RG);                                                    \
   }                                                                                                          \
   void pinResidual(const CellGeom &c, const S *U, const StepContext &ctx, S *R) const override {             \
     self().template pinResidualT<S>(c, U, ctx, R);                                                           \

@@ -32,7 +32,7 @@ template <class S> struct FlowFace {
 template <class S> struct FlowCell {
   const CellGeom &c;
   const S *U, *Udot, *Q; // Udot and Q are null in cellGlobalResidual: a global row reads the state only
-  const S *G;            // the global unknowns
+  const S *G, *Gdot;     // the global unknowns and their rates (Gdot null in cellGlobalResidual)
   S heavy;               // the heavy phase's fraction
   const StepContext &ctx;
 };

@@ -81,7 +81,7 @@ public:
   void boundaryFluxT(const FaceGeom &f, const CellGeom &c, const S *UP, const S *QP, const S *G,
                      const StepContext &ctx, S *F) const;
   template <class S>
-  void cellResidualT(const CellGeom &c, const S *U, const S *Udot, const S *Q, const S *G,
+  void cellResidualT(const CellGeom &c, const S *U, const S *Udot, const S *Q, const S *G, const S *Gdot,
                      const StepContext &ctx, S *R) const;
   template <class S>
   void cellGlobalResidualT(const CellGeom &c, const S *U, const S *G, const StepContext &ctx, S *RG) const;

@@ -199,7 +199,7 @@ void MixtureFlow::boundaryFluxT(const FaceGeom &f, const CellGeom &c, const S *U
 
 template <class S>
 void MixtureFlow::cellResidualT(const CellGeom &c, const S *U, const S *Udot, const S *Q, const S *G,
-                                const StepContext &ctx, S *R) const {
+                                const S *Gdot, const StepContext &ctx, S *R) const {
   const int nc = layout_.components;
   const S cw = water(U), rho = mix_.rho(cw);
   const S cdot = ic_ >= 0 ? Udot[ic_] : S(0.0);
@@ -216,7 +216,7 @@ void MixtureFlow::cellResidualT(const CellGeom &c, const S *U, const S *Udot, co
                        Q[nc * dim_ + i] + rho * kappa * U[i] - source[i]);
   R[ip_] = 0.0;
   if (ic_ >= 0) R[ic_] = c.volume * porous_.fractionStorage(m.porosity) * Udot[ic_];
-  const FlowCell<S> cell{c, U, Udot, Q, G, cw, ctx};
+  const FlowCell<S> cell{c, U, Udot, Q, G, Gdot, cw, ctx};
   for (const auto &t : terms_) t->cellResidual(cell, R);
 }
 
@@ -228,7 +228,7 @@ void MixtureFlow::pinResidualT(const CellGeom &c, const S *U, const StepContext 
 template <class S>
 void MixtureFlow::cellGlobalResidualT(const CellGeom &c, const S *U, const S *G, const StepContext &ctx,
                                       S *RG) const {
-  const FlowCell<S> cell{c, U, nullptr, nullptr, G, water(U), ctx};
+  const FlowCell<S> cell{c, U, nullptr, nullptr, G, nullptr, water(U), ctx};
   for (const auto &t : terms_) t->cellGlobalResidual(cell, RG);
 }
 

@@ -61,8 +61,8 @@ public:
     transport_.boundaryFlux(S(FS), UP, UB, 2, F);
   }
   template <class S>
-  void cellResidualT(const CellGeom &c, const S *U, const S *Udot, const S *, const S *, const StepContext &,
-                     S *R) const {
+  void cellResidualT(const CellGeom &c, const S *U, const S *Udot, const S *, const S *, const S *,
+                     const StepContext &, S *R) const {
     double v[2];
     velocity(c.x, v);
     const S vS[2] = {S(v[0]), S(v[1])};

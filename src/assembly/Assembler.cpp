@@ -140,7 +140,7 @@ PetscErrorCode Assembler::setUp() {
     cellGradients_.push_back(m);
     if (phys_.fluxReadsGradient(m / dim_)) fluxGradients_.push_back(m);
   }
-  const int seeds = std::max({2 * (nc_ + (int)fluxGradients_.size()) + ng_, 2 * nc_ + nq_ * dim_ + ng_,
+  const int seeds = std::max({2 * (nc_ + (int)fluxGradients_.size()) + ng_, 2 * nc_ + nq_ * dim_ + 2 * ng_,
                               (int)(1 + maxNeighbours) * nc_ + ng_});
   wide_ = seeds > kMaxDerivatives;
   PetscCall(PetscInfo(NULL, "holdfast: %d derivatives per local stencil, %s\n", seeds,
@@ -169,7 +169,7 @@ PetscErrorCode Assembler::setUp() {
       ownedOrder_[c] = (PetscInt)ownedCells_.size();
       ownedCells_.push_back(c);
     }
-  G_.assign(ng_, 0.0);
+  G_.assign(2 * ng_, 0.0); // the globals, then their rates
   if (ng_ > 0) {
     PetscInt goff = 0;
     if (mesh_.globalHost >= 0) {
@@ -210,10 +210,13 @@ PetscErrorCode Assembler::setUp() {
   return 0;
 }
 
-PetscErrorCode Assembler::loadGlobals(const PetscScalar *U) {
+PetscErrorCode Assembler::loadGlobals(const PetscScalar *U, const PetscScalar *Udot) {
   if (!ng_) return 0;
-  for (int k = 0; k < ng_ && gLocal_ >= 0; ++k) G_[k] = U[gLocal_ + k];
-  PetscCallMPI(MPI_Bcast(G_.data(), ng_, MPI_DOUBLE, 0, PetscObjectComm((PetscObject)mesh_.dm)));
+  for (int k = 0; k < ng_ && gLocal_ >= 0; ++k) {
+    G_[k] = U[gLocal_ + k];
+    G_[ng_ + k] = Udot ? Udot[gOwned_ + k] : 0.0;
+  }
+  PetscCallMPI(MPI_Bcast(G_.data(), 2 * ng_, MPI_DOUBLE, 0, PetscObjectComm((PetscObject)mesh_.dm)));
   return 0;
 }
 
@@ -307,7 +310,7 @@ template <class AD> void Assembler::gradientDerivatives(const PetscScalar *U, co
 
 PetscErrorCode Assembler::residual(const StepContext &ctx, const PetscScalar *U, const PetscScalar *Udot,
                                    PetscScalar *F) {
-  PetscCall(loadGlobals(U));
+  PetscCall(loadGlobals(U, Udot));
   gradients(U, ctx);
   const int qd = nq_ * dim_;
   for (PetscInt c = 0; c < mesh_.numCells; ++c)
@@ -332,7 +335,7 @@ PetscErrorCode Assembler::residual(const StepContext &ctx, const PetscScalar *U,
   for (PetscInt c = 0; c < mesh_.numCells; ++c) {
     if (ownedIndex_[c] < 0) continue;
     phys_.cellResidual(mesh_.cells[c], cellState(U, c), &Udot[ownedIndex_[c]], &Q_[(size_t)c * qd], G_.data(),
-                       ctx, R.data());
+                       &G_[ng_], ctx, R.data());
     for (int k = 0; k < nc_; ++k) F[ownedIndex_[c] + k] += R[k];
   }
   if (ng_ > 0) { // the global rows: sums over the cells and boundary faces of all ranks, on the first
@@ -350,7 +353,11 @@ PetscErrorCode Assembler::residual(const StepContext &ctx, const PetscScalar *U,
     }
     PetscCallMPI(MPI_Reduce(sum.data(), total.data(), ng_, MPI_DOUBLE, MPI_SUM, 0,
                             PetscObjectComm((PetscObject)mesh_.dm)));
-    for (int k = 0; k < ng_ && gOwned_ >= 0; ++k) F[gOwned_ + k] = total[k];
+    if (gOwned_ >= 0) { // and the part that is no sum, once
+      std::fill(rg.begin(), rg.end(), 0.0);
+      phys_.globalResidual(G_.data(), &G_[ng_], ctx, rg.data());
+      for (int k = 0; k < ng_; ++k) F[gOwned_ + k] = total[k] + rg[k];
+    }
   }
   if (pinCell_ >= 0) {
     const int ip = phys_.pinnedComponent();
@@ -369,7 +376,7 @@ PetscErrorCode Assembler::jacobian(const StepContext &ctx, PetscReal shift, cons
 template <class AD>
 PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, const PetscScalar *U,
                                     const PetscScalar *Udot, Mat J) {
-  PetscCall(loadGlobals(U));
+  PetscCall(loadGlobals(U, Udot));
   PetscCall(PetscLogEventBegin(kGradientAD, 0, 0, 0, 0));
   gradientDerivatives<AD>(U, ctx);
   PetscCall(PetscLogEventEnd(kGradientAD, 0, 0, 0, 0));
@@ -379,7 +386,7 @@ PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, con
   double *cellGlobal = &rowBlock_[globalCoupling_], *globalRow = cellGlobal + ownedCells_.size() * nc_ * ng_,
          *globalGlobal = globalRow + ownedCells_.size() * ng_ * nc_;
   Block blk;
-  std::vector<AD> UL(nc_), UR(nc_), QL(qd), QR(qd), Fad(nc_), Udad(nc_), GA(ng_), RG(ng_);
+  std::vector<AD> UL(nc_), UR(nc_), QL(qd), QR(qd), Fad(nc_), Udad(nc_), GA(ng_), GdA(ng_), RG(ng_);
   std::vector<int> pos;
   // Columns of a contribution: the cell, its neighbours (through its gradients), registered before
   // the block is zeroed.
@@ -387,13 +394,17 @@ PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, con
     blk.position(c);
     for (PetscInt nb : neighbours_[c]) blk.position(nb);
   };
-  // The globals seeded at g0, g0 + 1, ...
-  auto seedGlobals = [&](int nvar, int g0) {
-    for (int k = 0; k < ng_; ++k) GA[k] = AD(nvar, g0 + k, G_[k]);
+  // The globals seeded at g0, g0 + 1, ..., their rates (where a kernel reads them) at gd0, gd0 + 1, ...
+  auto seedGlobals = [&](int nvar, int g0, int gd0 = -1) {
+    for (int k = 0; k < ng_; ++k) {
+      GA[k] = AD(nvar, g0 + k, G_[k]);
+      GdA[k] = gd0 >= 0 ? AD(nvar, gd0 + k, G_[ng_ + k]) : AD(G_[ng_ + k]);
+    }
   };
-  auto addGlobalColumns = [&](int g0) {
+  auto addGlobalColumns = [&](int g0, int gd0 = -1) {
     for (int r = 0; r < nc_; ++r)
-      for (int k = 0; k < ng_; ++k) blk.global(r, k) += Fad[r].dx(g0 + k);
+      for (int k = 0; k < ng_; ++k)
+        blk.global(r, k) += Fad[r].dx(g0 + k) + (gd0 >= 0 ? shift * Fad[r].dx(gd0 + k) : 0.0);
   };
   // Adds d(contribution)/d(gradients of c) * d(gradients of c)/d(unknowns, globals) to the block.
   // entries: the gradient entries seeded, at seed0, seed0 + 1, ...
@@ -505,21 +516,22 @@ PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, con
 
   for (size_t o = 0; o < ownedCells_.size(); ++o) {
     const PetscInt c = ownedCells_[o];
-    const int nvar = 2 * nc_ + qd + ng_, g0 = 2 * nc_ + qd;
+    const int g0 = 2 * nc_ + qd, nvar = g0 + 2 * ng_;
     const double *u = cellState(U, c), *ud = &Udot[ownedIndex_[c]];
     for (int k = 0; k < nc_; ++k) {
       UL[k] = AD(nvar, k, u[k]);
       Udad[k] = AD(nvar, nc_ + k, ud[k]);
     }
     for (int m = 0; m < qd; ++m) QL[m] = AD(nvar, 2 * nc_ + m, Q_[(size_t)c * qd + m]);
-    seedGlobals(nvar, g0);
-    phys_.cellResidual(mesh_.cells[c], UL.data(), Udad.data(), QL.data(), GA.data(), ctx, Fad.data());
+    seedGlobals(nvar, g0, g0 + ng_);
+    phys_.cellResidual(mesh_.cells[c], UL.data(), Udad.data(), QL.data(), GA.data(), GdA.data(), ctx,
+                       Fad.data());
     blk.reset(nc_, ng_);
     registerStencil(c);
     blk.zero();
     for (int r = 0; r < nc_; ++r)
       for (int j = 0; j < nc_; ++j) blk.at(r, 0, j) += Fad[r].dx(j) + shift * Fad[r].dx(nc_ + j);
-    addGlobalColumns(g0);
+    addGlobalColumns(g0, g0 + ng_);
     chainGradients(c, 2 * nc_, cellGradients_);
     PetscCall(insert(c, 1.0));
     if (!ng_) continue;
@@ -533,6 +545,13 @@ PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, con
       for (int j = 0; j < nc_; ++j) globalRow[(o * ng_ + g) * nc_ + j] += RG[g].dx(j);
       for (int l = 0; l < ng_; ++l) globalGlobal[g * ng_ + l] += RG[g].dx(nc_ + l);
     }
+  }
+  if (ng_ > 0 && gOwned_ >= 0) { // the globals' own part of their rows, once
+    seedGlobals(2 * ng_, 0, ng_);
+    for (auto &r : RG) r = 0.0;
+    phys_.globalResidual(GA.data(), GdA.data(), ctx, RG.data());
+    for (int g = 0; g < ng_; ++g)
+      for (int l = 0; l < ng_; ++l) globalGlobal[g * ng_ + l] += RG[g].dx(l) + shift * RG[g].dx(ng_ + l);
   }
   PetscCall(PetscLogEventEnd(kFluxAD, 0, 0, 0, 0));
   if (pinCell_ >= 0) {

@@ -62,7 +62,8 @@ const std::string kColumn =
 
 // A physics made to reach every path of the globals through the assembler: a scalar phi and two global
 // unknowns a that enter the face differences (so the gradients), the interior and boundary fluxes, the
-// cell residual, and both a sum over the cells and a sum over the boundary faces of the global rows.
+// cell residual (with their rates), and a sum over the cells, a sum over the boundary faces and a part of
+// their own (an ODE) in the global rows.
 // None of it is physics; each term is smooth and nonlinear, so a missing chain-rule path shows.
 class GlobalCoupling : public PhysicsT<GlobalCoupling> {
 public:
@@ -106,9 +107,13 @@ public:
     F[0] = f.area * ((G[0] * f.n[0] + G[1] * f.n[1]) * UP[0] + 0.05 * G[0] * QP[1]);
   }
   template <class S>
-  void cellResidualT(const CellGeom &c, const S *U, const S *Udot, const S *Q, const S *G,
+  void cellResidualT(const CellGeom &c, const S *U, const S *Udot, const S *Q, const S *G, const S *Gdot,
                      const StepContext &, S *R) const {
-    R[0] = c.volume * (Udot[0] + G[0] * U[0] * U[0] + 0.1 * Q[0] * G[1] + Q[1]);
+    R[0] = c.volume * (Udot[0] + G[0] * U[0] * U[0] + 0.1 * Q[0] * G[1] + Q[1] + 0.2 * Gdot[1] * U[0]);
+  }
+  template <class S> void globalResidualT(const S *G, const S *Gdot, const StepContext &, S *RG) const {
+    RG[0] += Gdot[0] - G[1];
+    RG[1] += Gdot[1] * (1.0 + G[0] * G[0]) + 0.3 * G[1];
   }
   template <class S>
   void cellGlobalResidualT(const CellGeom &c, const S *U, const S *G, const StepContext &, S *RG) const {
