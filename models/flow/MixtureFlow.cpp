@@ -1,4 +1,15 @@
 #include "models/flow/MixtureFlow.hpp"
+#include "models/flow/ManufacturedSourceTerm.hpp"
+#include "models/flow/ManufacturedStress.hpp"
+#include "models/flow/MomentumTerm.hpp"
+#include "models/flow/NewtonianMixtureStress.hpp"
+#include "models/flow/PressureLevelTerm.hpp"
+#include "models/flow/RhieChowContinuity.hpp"
+#include "models/granular/DisplacementTerm.hpp"
+#include "models/granular/DruckerPragerStress.hpp"
+#include "models/granular/SolidVelocityTerm.hpp"
+#include "models/porous/PorousResistanceTerm.hpp"
+#include "models/vof/FractionTransport.hpp"
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -14,15 +25,20 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
   auto m = std::make_unique<MixtureFlow>();
   m->dim_ = dim;
   m->layout_.dim = dim;
-  m->layout_.add("velocity", dim, FieldRole::Velocity);
+  m->iv_ = m->layout_.add("velocity", dim, FieldRole::Velocity);
   m->ip_ = m->layout_.add("pressure", 1, FieldRole::Pressure);
-  m->granular_ = kind == Kind::Granular;
-  if (m->granular_) m->phase_ = "soil";
+  const bool granular = kind == Kind::Granular;
+  if (granular) m->phase_ = "soil";
+  std::unique_ptr<FlowTerm> term;
+  PetscCall(
+      RhieChowContinuity::create(comm, &m->layout_, granular, &m->porous_, &m->body_, &m->upwind_, &term));
+  m->terms_.push_back(std::move(term));
   if (freeSurface) {
-    m->ic_ = m->layout_.add(m->phase_, 1, FieldRole::Fraction);
-    m->layout_.bound(0.0, 1.0);
+    PetscCall(FractionTransport::create(comm, m->phase_, &m->layout_, &m->mix_, &m->porous_, &term));
+    m->terms_.push_back(std::move(term));
+    m->ic_ = m->layout_.fields[m->layout_.find(FieldRole::Fraction)].offset;
   }
-  if (m->granular_) { // the soil's own terms: the displacement and its carrier
+  if (granular) { // the soil's own terms: the displacement and its carrier
     PetscBool displacement = PETSC_FALSE;
     PetscInt carrier = 0;
     static const char *const carriers[] = {"soil", "elliptic"};
@@ -38,7 +54,6 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
                           "velocity of 5.3, its own field)",
                           NULL, carriers, 2, carriers[carrier], &carrier, NULL));
     PetscOptionsEnd();
-    std::unique_ptr<FlowTerm> term;
     if (displacement && carrier == 1) {
       PetscCall(SolidVelocityTerm::create(comm, &m->layout_, &term));
       m->terms_.push_back(std::move(term));
@@ -52,21 +67,18 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
              "MixtureFlow holds at most %d unknowns", kMaxComponents);
   MixtureProperties &mix = m->mix_;
   mix.twoPhase = freeSurface;
-  if (m->granular_) mix.densityHeavy = 2650;
+  if (granular) mix.densityHeavy = 2650;
   m->body_.dim = dim;
   m->body_.g[dim - 1] = freeSurface ? -9.81 : 0.0;
 
-  PetscInt convection = (PetscInt)m->convection_.kind, fraction = (PetscInt)m->fraction_.scheme, mms = 0;
-  PetscInt ng = dim;
+  PetscInt mms = 0, ng = dim;
   PetscInt level = (PetscInt)PressureLevelKind::Pin;
-  PetscBool hasBoxes = PETSC_FALSE, levelSetByUser = PETSC_FALSE, rcTransient = PETSC_TRUE,
-            rcHarmonic = kind == Kind::Granular ? PETSC_TRUE : PETSC_FALSE, hydro = PETSC_TRUE;
+  PetscBool hasBoxes = PETSC_FALSE, levelSetByUser = PETSC_FALSE, hydro = PETSC_TRUE;
   const char *mmsNames[] = {"none", "steady", "unsteady"};
   constexpr int kMaxBoxes = 8;
   double boxes[kMaxBoxes * 6];
   PetscInt nbox = kMaxBoxes * 2 * dim, nvel = dim, interpolation = (PetscInt)mix.interpolation.kind,
-           faceViscosity =
-               (PetscInt)(kind == Kind::Granular ? FaceViscosityKind::Harmonic : m->faceViscosity_.kind);
+           faceViscosity = (PetscInt)(granular ? FaceViscosityKind::Harmonic : FaceViscosityKind::Arithmetic);
   double dxRef = 0;
   const std::string icBoxOption = "-ic_" + m->phase_ + "_box";
   PetscBool gravitySet = PETSC_FALSE, levelSet = PETSC_FALSE;
@@ -77,10 +89,6 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
                              mix.viscosity, &mix.viscosity, NULL));
   PetscCall(PetscOptionsRealArray("-flow_gravity", "Gravity vector, any direction [m/s^2]", NULL, m->body_.g,
                                   &ng, &gravitySet));
-  PetscCall(PetscOptionsEList("-flow_convection", "Momentum convection scheme", NULL, kConvectionNames, 4,
-                              kConvectionNames[convection], &convection, NULL));
-  PetscCall(PetscOptionsReal("-flow_blending", "CDS weight of the blended convection scheme [-]", NULL,
-                             m->convection_.blending, &m->convection_.blending, NULL));
   PetscCall(PetscOptionsReal("-flow_upwind_smoothing",
                              "Velocity width of the smoothed upwind switch, 0 for a hard switch [m/s]", NULL,
                              m->upwind_.velocityScale, &m->upwind_.velocityScale, NULL));
@@ -88,14 +96,6 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
       "-flow_face_viscosity",
       "Face viscosity from the cells': arithmetic or harmonic mean (default for granular)", NULL,
       kFaceViscosityNames, 2, kFaceViscosityNames[faceViscosity], &faceViscosity, NULL));
-  PetscCall(
-      PetscOptionsBool("-flow_rhiechow_harmonic",
-                       "Rhie-Chow face coefficient as the inverse of the interpolated momentum diagonals "
-                       "(default: interpolated coefficients; on for granular)",
-                       NULL, rcHarmonic, &rcHarmonic, NULL));
-  PetscCall(PetscOptionsBool("-flow_rhiechow_transient",
-                             "Include rho/dt in the Rhie-Chow momentum coefficient (thesis: yes)", NULL,
-                             rcTransient, &rcTransient, NULL));
   PetscCall(
       PetscOptionsEList("-flow_pressure_level",
                         "Level of the pressure: pin (zero in one cell), mean (zero mean, by a Lagrange "
@@ -119,10 +119,6 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
                                &mix.viscosityHeavy, NULL));
     PetscCall(PetscOptionsReal("-vof_viscosity_air", "Viscosity of air [Pa s]", NULL, mix.viscosityLight,
                                &mix.viscosityLight, NULL));
-    PetscCall(PetscOptionsEList("-vof_scheme", "Face value of the water fraction", NULL, kFractionSchemeNames,
-                                3, kFractionSchemeNames[fraction], &fraction, NULL));
-    PetscCall(PetscOptionsReal("-vof_hric_angle_exponent", "HRIC angle-blend exponent C_theta [-]", NULL,
-                               m->fraction_.angleExponent, &m->fraction_.angleExponent, NULL));
     PetscCall(
         PetscOptionsRealArray(icBoxOption.c_str(),
                               ("Initial " + m->phase_ +
@@ -146,7 +142,7 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
                                "Scale N with the cell size, N dx/dx_ref (3.54); 0: N as given [m]", NULL,
                                dxRef, &dxRef, NULL));
   }
-  if (m->granular_) {
+  if (granular) {
     PetscCall(PetscOptionsReal("-granular_density", "Density of the soil [kg/m^3]", NULL, mix.densityHeavy,
                                &mix.densityHeavy, NULL));
   }
@@ -181,18 +177,13 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
     PetscCallMPI(MPI_Allreduce(&local, &dx, 1, MPI_DOUBLE, MPI_MIN, comm));
     mix.interpolation.steepness *= dx / dxRef;
   }
-  if (m->granular_) PetscCall(m->granularRheology_.create(comm));
 
   PetscCheck(mix.density > 0 && mix.densityHeavy > 0 && mix.densityLight > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "Densities must be positive [kg/m^3]");
   PetscCheck(mix.viscosity > 0 && mix.viscosityHeavy > 0 && mix.viscosityLight > 0, comm,
              PETSC_ERR_ARG_OUTOFRANGE, "Viscosities must be positive [Pa s]");
-  PetscCheck(m->convection_.blending >= 0 && m->convection_.blending <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "-flow_blending must lie in [0, 1], got %g", m->convection_.blending);
   PetscCheck(m->upwind_.velocityScale >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-flow_upwind_smoothing must be >= 0");
-  PetscCheck(m->fraction_.angleExponent >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "-vof_hric_angle_exponent must be >= 0");
   if (!hasBoxes) nbox = 0;
   PetscCheck(!freeSurface || nbox % (2 * dim) == 0, comm, PETSC_ERR_ARG_SIZ,
              "%s needs %d numbers (min,max per direction) per box, got %" PetscInt_FMT, icBoxOption.c_str(),
@@ -206,11 +197,6 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
              "A hydrostatic start from %s needs gravity along -%c; give the initial %s by -ic_%s_level, or "
              "-ic_hydrostatic 0",
              icBoxOption.c_str(), "xyz"[dim - 1], phase, phase);
-  m->convection_.kind = (ConvectionKind)convection;
-  m->fraction_.scheme = (FractionScheme)fraction;
-  m->rhieChow_.transient = rcTransient;
-  m->rhieChow_.harmonic = rcHarmonic;
-  m->faceViscosity_.kind = (FaceViscosityKind)faceViscosity;
   m->icHydrostatic_ = hydro;
   {
     const double nu = freeSurface ? mix.viscosityHeavy / mix.densityHeavy : mix.viscosity / mix.density;
@@ -226,6 +212,18 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
     PetscCheck(!freeSurface, comm, PETSC_ERR_ARG_INCOMP, "-mms needs -holdfast_physics navier-stokes");
     PetscCheck(m->mms_.viscosity > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "-mms_viscosity must be positive");
   }
+  // The stress model, then momentum and its sources.
+  if (mms)
+    m->stress_ = std::make_unique<ManufacturedStress>(&m->mms_);
+  else if (granular)
+    PetscCall(DruckerPragerStress::create(comm, m->layout_, &m->mix_, &m->stress_));
+  else
+    m->stress_ = std::make_unique<NewtonianMixtureStress>(&m->mix_);
+  m->stress_->faceAverage.kind = (FaceViscosityKind)faceViscosity;
+  PetscCall(MomentumTerm::create(comm, &m->layout_, &m->mix_, &m->porous_, m->stress_.get(), &term));
+  m->terms_.push_back(std::move(term));
+  if (m->porous_.active()) m->terms_.push_back(PorousResistanceTerm::create(m->layout_, &m->porous_));
+  if (mms) m->terms_.push_back(ManufacturedSourceTerm::create(dim, &m->mms_));
 
   PetscCall(ReadBoundaryConditions(comm, regions, dim, m->mms_.active, &m->bcs_));
   bool anyPressure = false;
@@ -251,7 +249,17 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
     pl.meanVolume = global[0] / global[1];
     m->terms_.push_back(PressureLevelTerm::create(&m->layout_, pl));
   }
-  for (const auto &t : m->terms_) m->termDerived_.push_back(t->derivedFields().size());
+  for (const auto &t : m->terms_) {
+    m->termDerived_.push_back(t->derivedFields().size());
+    const unsigned k = t->kernels();
+    for (auto [bit, list] : {std::make_pair(FlowTerm::kBoundaryValues, &m->boundaryValueTerms_),
+                             std::make_pair(FlowTerm::kFaceFlux, &m->faceTerms_),
+                             std::make_pair(FlowTerm::kCellResidual, &m->cellTerms_),
+                             std::make_pair(FlowTerm::kCellGlobal, &m->cellGlobalTerms_),
+                             std::make_pair(FlowTerm::kBoundaryGlobal, &m->boundaryGlobalTerms_),
+                             std::make_pair(FlowTerm::kGlobal, &m->globalTerms_)})
+      if (k & bit) list->push_back(t.get());
+  }
   *physics = std::move(m);
   return 0;
 }
@@ -322,8 +330,7 @@ std::vector<Monitor> MixtureFlow::monitors() const {
 }
 
 std::vector<std::string> MixtureFlow::derivedFields() const {
-  if (!granular_) return {};
-  std::vector<std::string> names = {"strain_rate", "viscosity"};
+  std::vector<std::string> names = stress_->derivedFields();
   for (const auto &t : terms_)
     for (const std::string &n : t->derivedFields()) names.push_back(n);
   return names;
@@ -331,12 +338,9 @@ std::vector<std::string> MixtureFlow::derivedFields() const {
 
 void MixtureFlow::cellDerived(const CellGeom &cell, const double *U, const double *Q, double time,
                               double *out) const {
-  // the plastic strain rate lambda_dot (3.19), the cell viscosity, then the terms' (strain norms)
-  out[0] = granularRheology_.strainRate(Q, dim_);
-  StepContext ctx;
-  ctx.time = time;
-  out[1] = cellViscosity(cell, U, Q, ctx);
-  out += 2;
+  // the stress model's (the plastic strain rate and the viscosity), then the terms' (strain norms)
+  stress_->cellDerived(cell, U, Q, time, out);
+  out += stress_->derivedFields().size();
   for (size_t i = 0; i < terms_.size(); ++i) {
     terms_[i]->cellDerived(U, Q, out);
     out += termDerived_[i];

@@ -1,8 +1,14 @@
 #pragma once
 // Incompressible Navier-Stokes for one fluid or a water/air mixture with a transported water
 // fraction, optionally through rigid porous zones (thesis ch. 2, formulations F1-F3 of
-// PorousMedium). Unknowns per cell: velocity (dim), pressure, and with a free surface the water
-// fraction.
+// PorousMedium), or a rigid-perfectly-plastic soil in air (ch. 3). Unknowns per cell: velocity (dim),
+// pressure, and the fields of the terms (the fraction, the displacement, ...).
+//
+// The flow is assembled from terms (FlowTerm): continuity with its Rhie-Chow flux, fraction transport,
+// momentum with a stress model, porous resistance, ... MixtureFlow holds what they share: the layout,
+// the materials (mixture, porous medium, stress model), the body force, the boundary conditions. It gives
+// each face its cells' materials and boundary state and each cell its density and porous material, and
+// calls the terms.
 //
 // Well-balanced gravity: pressure and gravity enter every equation only through the balanced face
 // difference  delta_f = p_R - p_L - rho_f g.(x_R - x_L)  (rho_f the linear face density). The cell
@@ -12,21 +18,14 @@
 #include "holdfast/Mesh.hpp"
 #include "holdfast/Physics.hpp"
 #include "models/flow/BoundaryCondition.hpp"
-#include "models/flow/ConvectionScheme.hpp"
-#include "models/flow/FaceViscosity.hpp"
+#include "models/flow/FlowTerm.hpp"
 #include "models/flow/GravityPotential.hpp"
 #include "models/flow/ManufacturedSolution.hpp"
 #include "models/flow/MixtureProperties.hpp"
 #include "models/flow/PressureLevel.hpp"
-#include "models/flow/PressureLevelTerm.hpp"
-#include "models/flow/RhieChowFlux.hpp"
+#include "models/flow/StressModel.hpp"
 #include "models/flow/UpwindWeight.hpp"
-#include "models/flow/FlowTerm.hpp"
-#include "models/granular/DisplacementTerm.hpp"
-#include "models/granular/SolidVelocityTerm.hpp"
-#include "models/granular/GranularRheology.hpp"
 #include "models/porous/PorousMedium.hpp"
-#include "models/vof/HricFaceValue.hpp"
 #include <memory>
 #include <petscsys.h>
 
@@ -44,10 +43,7 @@ public:
 
   const Layout &layout() const override { return layout_; }
   int numGradients() const override { return layout_.components + 1; }
-  // The pressure enters the faces through the balanced difference and its reconstruction (the last
-  // quantity), never through its own gradient; the terms know theirs.
   bool fluxReadsGradient(int q) const override {
-    if (q == ip_) return false;
     for (const auto &t : terms_)
       if (!t->faceReadsGradient(q)) return false;
     return true;
@@ -57,8 +53,6 @@ public:
   }
   int pinnedComponent() const override { return level_.kind == PressureLevelKind::Pin ? ip_ : -1; }
   int gaugedComponent() const override { return level_.kind == PressureLevelKind::Boundary ? -1 : ip_; }
-  const ManufacturedSolution &manufactured() const { return mms_; }
-  const MixtureProperties &mixture() const { return mix_; }
   // Initial state of a cell from the -ic_* options (or the manufactured solution at t = 0).
   void initialState(const CellGeom &cell, double *U) const override;
   bool exactSolution(const double *x, double t, double *U) const override;
@@ -85,44 +79,40 @@ public:
                      const StepContext &ctx, S *R) const;
   template <class S>
   void cellGlobalResidualT(const CellGeom &c, const S *U, const S *G, const StepContext &ctx, S *RG) const;
+  template <class S>
+  void boundaryGlobalResidualT(const FaceGeom &f, const CellGeom &c, const S *UP, const S *G,
+                               const StepContext &ctx, S *RG) const;
+  template <class S> void globalResidualT(const S *G, const S *Gdot, const StepContext &ctx, S *RG) const;
   template <class S> void pinResidualT(const CellGeom &c, const S *U, const StepContext &ctx, S *R) const;
 
 private:
-  template <class S> S water(const S *U) const { return ic_ >= 0 ? U[ic_] : S(0.0); }
-  // Viscosity of a cell: the mixture rule of its phase fraction, with the granular soil's apparent
-  // viscosity from the cell's pressure and velocity gradient (Q) under -holdfast_physics granular. In the
-  // first -granular_picard_iterations of a solve the Jacobian takes that viscosity as a constant (Picard).
-  template <class S>
-  S cellViscosity(const CellGeom &c, const S *U, const S *Q, const StepContext &ctx) const {
-    if (mms_.active) return S(mms_.viscosityAt(c.x));
-    if (!granular_) return mix_.mu(water(U));
-    const int dd = dim_ * dim_;
-    if (ctx.nonlinearIteration < 0 || ctx.nonlinearIteration >= granularRheology_.picardIterations)
-      return mix_.mu(water(U), granularRheology_.viscosity(U[ip_], Q, dim_, ctx.time));
-    double grad[9];
-    for (int k = 0; k < dd; ++k) grad[k] = value(Q[k]);
-    return mix_.mu(water(U), S(granularRheology_.viscosity(value(U[ip_]), grad, dim_, ctx.time)));
+  template <class S> S heavy(const S *U) const { return ic_ >= 0 ? U[ic_] : S(0.0); }
+  PorousMaterial material(const CellGeom &c) const {
+    return porous_.active() ? porous_.at(c) : PorousMaterial();
   }
+  // A face as the terms see it, with its cells' materials; UR, QR, cr: the boundary state and the cell's
+  // gradients and geometry on a boundary face.
+  template <class S>
+  FlowFace<S> face(const FaceGeom &f, const CellGeom &cl, const CellGeom &cr, const S *UL, const S *UR,
+                   const S *QL, const S *QR, const S *G, const BoundaryCondition *bc,
+                   const StepContext &ctx) const;
   template <class S>
   void boundaryState(const FaceGeom &f, const CellGeom &c, const S *UP, const StepContext &ctx, S *UB) const;
   double surfaceAbove(const double *x) const; // height of the initial water's top above x, or -inf [m]
 
   Layout layout_;
-  int dim_ = 2, ip_ = 2, ic_ = -1;
+  int dim_ = 2, iv_ = 0, ip_ = 2, ic_ = -1; // offsets of the velocity, pressure and heavy fraction (-1: none)
   MixtureProperties mix_;
-  ConvectionScheme convection_;
-  HricFaceValue fraction_;
-  RhieChowFlux rhieChow_;
-  FaceViscosity faceViscosity_;
   UpwindWeight upwind_;
   PorousMedium porous_;
-  bool granular_ = false; // the heavy phase is a rigid-perfectly-plastic soil
-  GranularRheology granularRheology_;
+  std::unique_ptr<StressModel> stress_;
   std::string phase_ = "water"; // name of the heavy phase's field and monitors
-  // The terms with fields of their own (the displacement, its elliptic solid velocity, the mean pressure
-  // level's multiplier), in the order their fields were added.
+  // The terms, in the order they publish face quantities: continuity, the fraction, the rest.
   std::vector<std::unique_ptr<FlowTerm>> terms_;
   std::vector<size_t> termDerived_; // how many derived fields each term writes
+  // The terms with each kernel (FlowTerm::Kernel), in the same order.
+  std::vector<const FlowTerm *> boundaryValueTerms_, faceTerms_, cellTerms_, cellGlobalTerms_,
+      boundaryGlobalTerms_, globalTerms_;
   ManufacturedSolution mms_;
   GravityPotential body_; // the body force, from -flow_gravity
   PressureLevel level_;

@@ -178,22 +178,4 @@ PorousMaterial PorousMedium::at(const CellGeom &cell) const {
   return m;
 }
 
-MomentumScales PorousMedium::cellScales(const PorousMaterial &m) const {
-  const double n = m.porosity;
-  const double added = addedMassScale(m); // rho C~/n dv^/dt in the stored velocity (F2: v^ = n v^F)
-  if (formulation_ != PorousFormulation::DarcyVelocity) return {1.0 + added, 1.0, 1.0};
-  return {1.0 / n + added, 1.0 / (n * n), 1.0 / n};
-}
-
-MomentumScales PorousMedium::faceScales(double nf) const {
-  switch (formulation_) {
-  case PorousFormulation::DarcyVelocity: // mass flux rho v^.A / n_f carrying v^/n_f; mu grad(v^/n)
-    return {1.0, 1.0 / (nf * nf), 1.0 / nf};
-  case PorousFormulation::FluidVelocity: // mass flux rho v^F.A = rho (Darcy flux) / n_f
-    return {1.0, 1.0 / nf, 1.0};
-  default:
-    return {};
-  }
-}
-
 } // namespace holdfast

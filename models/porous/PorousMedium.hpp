@@ -49,12 +49,27 @@ public:
   // Porosity of a face between cells of porosity nL and nR (linear interpolation, thesis 2.3).
   static double face(double nL, double nR, double lambda) { return (1 - lambda) * nL + lambda * nR; }
 
-  MomentumScales cellScales(const PorousMaterial &m) const; // transient, and cell estimates of the others
+  // transient, and cell estimates of the others (inline: every face asks for both cells')
+  MomentumScales cellScales(const PorousMaterial &m) const {
+    const double n = m.porosity;
+    const double added = addedMassScale(m); // rho C~/n dv^/dt in the stored velocity (F2: v^ = n v^F)
+    if (formulation_ != PorousFormulation::DarcyVelocity) return {1.0 + added, 1.0, 1.0};
+    return {1.0 / n + added, 1.0 / (n * n), 1.0 / n};
+  }
   // The added mass' part of the transient factor: it multiplies rho dv/dt only, not v d(rho)/dt.
   double addedMassScale(const PorousMaterial &m) const {
     return formulation_ == PorousFormulation::FluidVelocity ? m.addedMass : m.addedMass / m.porosity;
   }
-  MomentumScales faceScales(double nf) const; // convection and diffusion at a face
+  MomentumScales faceScales(double nf) const { // convection and diffusion at a face
+    switch (formulation_) {
+    case PorousFormulation::DarcyVelocity: // mass flux rho v^.A / n_f carrying v^/n_f; mu grad(v^/n)
+      return {1.0, 1.0 / (nf * nf), 1.0 / nf};
+    case PorousFormulation::FluidVelocity: // mass flux rho v^F.A = rho (Darcy flux) / n_f
+      return {1.0, 1.0 / nf, 1.0};
+    default:
+      return {};
+    }
+  }
   double continuityScale(double nf) const {
     return formulation_ == PorousFormulation::FluidVelocity ? nf : 1.0;
   }

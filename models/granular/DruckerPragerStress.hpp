@@ -1,0 +1,44 @@
+#pragma once
+// The rigid-perfectly-plastic soil of thesis ch. 3 as a stress model: the mixture rule with the soil's
+// apparent viscosity from its cell's pressure and velocity gradient (GranularRheology). In the first
+// -granular_picard_iterations of a solve the Jacobian takes that viscosity as a constant (Picard).
+// Snapshots add the plastic strain rate lambda_dot (3.19) and the viscosity.
+#include "holdfast/Layout.hpp"
+#include "models/flow/MixtureProperties.hpp"
+#include "models/flow/StressModel.hpp"
+#include "models/granular/GranularRheology.hpp"
+#include <memory>
+
+namespace holdfast {
+
+class DruckerPragerStress : public StressModelT<DruckerPragerStress> {
+public:
+  // Reads the -granular_* rheology options; the velocity, pressure and fraction from the layout.
+  static PetscErrorCode create(MPI_Comm comm, const Layout &layout, const MixtureProperties *mix,
+                               std::unique_ptr<StressModel> *model);
+
+  template <class S>
+  S cellViscosityT(const CellGeom &, const S *U, const S *Q, const S &heavy, const StepContext &ctx) const {
+    const S *gradV = &Q[iv_ * dim_];
+    if (ctx.nonlinearIteration < 0 || ctx.nonlinearIteration >= rheology_.picardIterations)
+      return mix_->mu(heavy, rheology_.viscosity(U[ip_], gradV, dim_, ctx.time));
+    double grad[9];
+    for (int k = 0; k < dim_ * dim_; ++k) grad[k] = value(gradV[k]);
+    return mix_->mu(heavy, S(rheology_.viscosity(value(U[ip_]), grad, dim_, ctx.time)));
+  }
+  std::vector<std::string> derivedFields() const override { return {"strain_rate", "viscosity"}; }
+  void cellDerived(const CellGeom &c, const double *U, const double *Q, double time,
+                   double *out) const override {
+    StepContext ctx;
+    ctx.time = time;
+    out[0] = rheology_.strainRate(&Q[iv_ * dim_], dim_);
+    out[1] = cellViscosityT<double>(c, U, Q, U[ic_], ctx);
+  }
+
+private:
+  GranularRheology rheology_;
+  const MixtureProperties *mix_ = nullptr; // the flow's, which outlives the model
+  int dim_ = 2, iv_ = 0, ip_ = 0, ic_ = 0; // offsets of the velocity, pressure and soil fraction
+};
+
+} // namespace holdfast
