@@ -39,7 +39,8 @@ struct StepContext {
 // state and the globals, not gradients), and globalResidual the part that is no sum (a hull's own
 // equation of motion), added once.
 #define HOLDFAST_PHYSICS_KERNELS(S, SPEC)                                                                    \
-  virtual void faceDifferences(const FaceGeom &, const S *UL, const S *UR, const S *G, S *delta) const SPEC; \
+  virtual void faceDifferences(const FaceGeom &, const CellGeom &, const CellGeom &, const S *UL,            \
+                               const S *UR, const S *G, const StepContext &, S *delta) const SPEC;           \
   virtual void boundaryDifferences(const FaceGeom &, const CellGeom &, const S *UP, const S *G,              \
                                    const StepContext &, S *delta) const SPEC;                                \
   virtual void interiorFlux(const FaceGeom &, const CellGeom &, const CellGeom &, const S *UL, const S *UR,  \
@@ -106,8 +107,9 @@ public:
   template <class S> void pinResidualT(const CellGeom &, const S *, const StepContext &, S *) const {}
 
 #define HOLDFAST_FORWARD(S)                                                                                  \
-  void faceDifferences(const FaceGeom &f, const S *UL, const S *UR, const S *G, S *delta) const override {   \
-    self().template faceDifferencesT<S>(f, UL, UR, G, delta);                                                \
+  void faceDifferences(const FaceGeom &f, const CellGeom &cl, const CellGeom &cr, const S *UL, const S *UR,  \
+                       const S *G, const StepContext &ctx, S *delta) const override {                        \
+    self().template faceDifferencesT<S>(f, cl, cr, UL, UR, G, ctx, delta);                                   \
   }                                                                                                          \
   void boundaryDifferences(const FaceGeom &f, const CellGeom &c, const S *UP, const S *G,                    \
                            const StepContext &ctx, S *delta) const override {                                \

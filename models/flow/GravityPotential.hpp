@@ -1,9 +1,6 @@
 #pragma once
-// The body force per unit mass as the gradient of a potential, b = -grad Phi, so that it enters every
-// equation where the pressure does: in the balanced face difference p_R - p_L + rho_f (Phi_R - Phi_L).
-// Uniform gravity g in any direction: Phi = -g.x. A fluid at rest in any gravity direction then has
-// every balanced difference zero. A rotating frame (thesis ch. 6) is a potential of position, time and
-// the roll angle; its non-conservative parts (Euler, Coriolis) are cell sources, not part of Phi.
+// Uniform gravity g in any direction as a potential, Phi = -g.x (BodyForce has why a potential). A fluid
+// at rest in any gravity direction then has every balanced difference zero.
 #include <cmath>
 
 namespace holdfast {

@@ -68,8 +68,8 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
   MixtureProperties &mix = m->mix_;
   mix.twoPhase = freeSurface;
   if (granular) mix.densityHeavy = 2650;
-  m->body_.dim = dim;
-  m->body_.g[dim - 1] = freeSurface ? -9.81 : 0.0;
+  m->body_.gravity.dim = dim;
+  m->body_.gravity.g[dim - 1] = freeSurface ? -9.81 : 0.0;
 
   PetscInt mms = 0, ng = dim;
   PetscInt level = (PetscInt)PressureLevelKind::Pin;
@@ -87,8 +87,8 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
                              &mix.density, NULL));
   PetscCall(PetscOptionsReal("-flow_viscosity", "Dynamic viscosity of the single fluid [Pa s]", NULL,
                              mix.viscosity, &mix.viscosity, NULL));
-  PetscCall(PetscOptionsRealArray("-flow_gravity", "Gravity vector, any direction [m/s^2]", NULL, m->body_.g,
-                                  &ng, &gravitySet));
+  PetscCall(PetscOptionsRealArray("-flow_gravity", "Gravity vector, any direction [m/s^2]", NULL,
+                                  m->body_.gravity.g, &ng, &gravitySet));
   PetscCall(PetscOptionsReal("-flow_upwind_smoothing",
                              "Velocity width of the smoothed upwind switch, 0 for a hard switch [m/s]", NULL,
                              m->upwind_.velocityScale, &m->upwind_.velocityScale, NULL));
@@ -150,17 +150,18 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
   PetscCheck(!gravitySet || ng == dim, comm, PETSC_ERR_ARG_SIZ, "-flow_gravity needs %d components, got %d",
              dim, (int)ng);
   for (int k = 0; k < dim; ++k)
-    PetscCheck(std::isfinite(m->body_.g[k]), comm, PETSC_ERR_ARG_OUTOFRANGE, "-flow_gravity must be finite");
+    PetscCheck(std::isfinite(m->body_.gravity.g[k]), comm, PETSC_ERR_ARG_OUTOFRANGE,
+               "-flow_gravity must be finite");
   PetscCheck(!levelSet || std::isfinite(m->icLevel_), comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-ic_%s_level must be finite [m]", m->phase_.c_str());
-  PetscCheck(!levelSet || m->body_.magnitude() > 0, comm, PETSC_ERR_ARG_INCOMP,
+  PetscCheck(!levelSet || m->body_.gravity.magnitude() > 0, comm, PETSC_ERR_ARG_INCOMP,
              "-ic_%s_level is a height against gravity, and -flow_gravity is zero", m->phase_.c_str());
   { // the floor: the lowest corner of the bounding box against gravity
     m->floor_ = 1e300;
     for (int corner = 0; corner < (1 << dim); ++corner) {
       double x[3];
       for (int k = 0; k < dim; ++k) x[k] = (corner >> k) & 1 ? mesh.upper[k] : mesh.lower[k];
-      m->floor_ = std::min(m->floor_, m->body_.height(x));
+      m->floor_ = std::min(m->floor_, m->body_.gravity.height(x));
     }
   }
   mix.interpolation.kind = (InterpolationKind)interpolation;
@@ -191,8 +192,9 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
   m->icWaterBoxes_.assign(boxes, boxes + nbox);
   // The hydrostatic start from boxes measures depth along the last axis.
   const char *phase = m->phase_.c_str();
-  PetscCheck(!freeSurface || !hydro || nbox == 0 || (m->body_.axis() == dim - 1 && m->body_.g[dim - 1] < 0) ||
-                 m->body_.magnitude() == 0,
+  PetscCheck(!freeSurface || !hydro || nbox == 0 ||
+                 (m->body_.gravity.axis() == dim - 1 && m->body_.gravity.g[dim - 1] < 0) ||
+                 m->body_.gravity.magnitude() == 0,
              comm, PETSC_ERR_ARG_INCOMP,
              "A hydrostatic start from %s needs gravity along -%c; give the initial %s by -ic_%s_level, or "
              "-ic_hydrostatic 0",
@@ -282,13 +284,13 @@ void MixtureFlow::initialState(const CellGeom &cell, double *U) const {
         inside = inside && cell.x[k] >= icWaterBoxes_[b + 2 * k] && cell.x[k] <= icWaterBoxes_[b + 2 * k + 1];
       if (inside) c = 1.0;
     }
-    if (body_.height(cell.x) <= icLevel_) c = 1.0;
+    if (body_.gravity.height(cell.x) <= icLevel_) c = 1.0;
     U[ic_] = c;
   }
   if (icHydrostatic_) {
     // Hydrostatic pressure of the initial water (soil), zero at its surface (air weight neglected).
-    const double h = std::max(surfaceAbove(cell.x), icLevel_) - body_.height(cell.x);
-    U[ip_] = ic_ >= 0 && h > 0 && c > 0 ? mix_.densityHeavy * body_.magnitude() * h : 0.0;
+    const double h = std::max(surfaceAbove(cell.x), icLevel_) - body_.gravity.height(cell.x);
+    U[ip_] = ic_ >= 0 && h > 0 && c > 0 ? mix_.densityHeavy * body_.gravity.magnitude() * h : 0.0;
   }
 }
 
@@ -363,7 +365,7 @@ void MixtureFlow::cellMonitors(const CellGeom &cell, const double *U, double *v)
     v[5] = c;
     // Surge front (run-out): farthest cell of the floor layer holding mostly water (soil).
     const double h = std::pow(cell.volume, 1.0 / dim_);
-    v[6] = (c >= 0.5 && body_.height(cell.x) - floor_ < 0.75 * h) ? cell.x[0] : -1e300;
+    v[6] = (c >= 0.5 && body_.gravity.height(cell.x) - floor_ < 0.75 * h) ? cell.x[0] : -1e300;
   }
 }
 

@@ -19,7 +19,7 @@
 #include "holdfast/Physics.hpp"
 #include "models/flow/BoundaryCondition.hpp"
 #include "models/flow/FlowTerm.hpp"
-#include "models/flow/GravityPotential.hpp"
+#include "models/flow/BodyForce.hpp"
 #include "models/flow/ManufacturedSolution.hpp"
 #include "models/flow/MixtureProperties.hpp"
 #include "models/flow/PressureLevel.hpp"
@@ -64,7 +64,8 @@ public:
   void cellMonitors(const CellGeom &cell, const double *U, double *values) const override;
 
   template <class S>
-  void faceDifferencesT(const FaceGeom &f, const S *UL, const S *UR, const S *G, S *delta) const;
+  void faceDifferencesT(const FaceGeom &f, const CellGeom &cl, const CellGeom &cr, const S *UL, const S *UR,
+                        const S *G, const StepContext &ctx, S *delta) const;
   template <class S>
   void boundaryDifferencesT(const FaceGeom &f, const CellGeom &c, const S *UP, const S *G,
                             const StepContext &ctx, S *delta) const;
@@ -97,7 +98,8 @@ private:
                    const S *QL, const S *QR, const S *G, const BoundaryCondition *bc,
                    const StepContext &ctx) const;
   template <class S>
-  void boundaryState(const FaceGeom &f, const CellGeom &c, const S *UP, const StepContext &ctx, S *UB) const;
+  void boundaryState(const FaceGeom &f, const CellGeom &c, const S *UP, const S *G, const StepContext &ctx,
+                     S *UB) const;
   double surfaceAbove(const double *x) const; // height of the initial water's top above x, or -inf [m]
 
   Layout layout_;
@@ -114,7 +116,7 @@ private:
   std::vector<const FlowTerm *> boundaryValueTerms_, faceTerms_, cellTerms_, cellGlobalTerms_,
       boundaryGlobalTerms_, globalTerms_;
   ManufacturedSolution mms_;
-  GravityPotential body_; // the body force, from -flow_gravity
+  BodyForce body_;
   PressureLevel level_;
   std::vector<BoundaryCondition> bcs_;
   // initial condition

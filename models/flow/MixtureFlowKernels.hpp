@@ -6,16 +6,17 @@
 namespace holdfast {
 
 template <class S>
-void MixtureFlow::faceDifferencesT(const FaceGeom &f, const S *UL, const S *UR, const S *, S *delta) const {
+void MixtureFlow::faceDifferencesT(const FaceGeom &f, const CellGeom &cl, const CellGeom &, const S *UL,
+                                   const S *UR, const S *G, const StepContext &ctx, S *delta) const {
   const int nc = layout_.components;
   for (int k = 0; k < nc; ++k) delta[k] = UR[k] - UL[k];
   const S rhoF = (1.0 - f.lambda) * mix_.rho(heavy(UL)) + f.lambda * mix_.rho(heavy(UR));
-  delta[nc] = UR[ip_] - UL[ip_] + rhoF * body_.difference(f.d);
+  delta[nc] = UR[ip_] - UL[ip_] + body_.weight(rhoF, cl.x, f.d, G, ctx);
 }
 
 template <class S>
-void MixtureFlow::boundaryState(const FaceGeom &f, const CellGeom &c, const S *UP, const StepContext &ctx,
-                                S *UB) const {
+void MixtureFlow::boundaryState(const FaceGeom &f, const CellGeom &c, const S *UP, const S *G,
+                                const StepContext &ctx, S *UB) const {
   const BoundaryCondition &bc = bcs_[f.region];
   const int nc = layout_.components;
   for (int k = 0; k < nc; ++k) UB[k] = UP[k];
@@ -49,20 +50,20 @@ void MixtureFlow::boundaryState(const FaceGeom &f, const CellGeom &c, const S *U
   if (bc.fixesPressure()) {
     double r[3] = {0, 0, 0};
     for (int k = 0; k < dim_; ++k) r[k] = f.x[k] - bc.pressureOrigin[k];
-    UB[ip_] = S(bc.pressure - bc.pressureDensity * body_.difference(r));
+    UB[ip_] = S(bc.pressure) - body_.weight(S(bc.pressureDensity), bc.pressureOrigin, r, G, ctx);
   } else
-    UB[ip_] = UP[ip_] - mix_.rho(heavy(UP)) * body_.difference(f.d);
+    UB[ip_] = UP[ip_] - body_.weight(mix_.rho(heavy(UP)), c.x, f.d, G, ctx);
   for (const FlowTerm *t : boundaryValueTerms_) t->boundaryValues(f, bc, UP, UB); // the terms' own fields
 }
 
 template <class S>
-void MixtureFlow::boundaryDifferencesT(const FaceGeom &f, const CellGeom &c, const S *UP, const S *,
+void MixtureFlow::boundaryDifferencesT(const FaceGeom &f, const CellGeom &c, const S *UP, const S *G,
                                        const StepContext &ctx, S *delta) const {
   const int nc = layout_.components;
   S UB[kMaxComponents];
-  boundaryState(f, c, UP, ctx, UB);
+  boundaryState(f, c, UP, G, ctx, UB);
   for (int k = 0; k < nc; ++k) delta[k] = UB[k] - UP[k];
-  delta[nc] = UB[ip_] - UP[ip_] + mix_.rho(heavy(UP)) * body_.difference(f.d);
+  delta[nc] = UB[ip_] - UP[ip_] + body_.weight(mix_.rho(heavy(UP)), c.x, f.d, G, ctx);
 }
 
 template <class S>
@@ -105,7 +106,7 @@ template <class S>
 void MixtureFlow::boundaryFluxT(const FaceGeom &f, const CellGeom &c, const S *UP, const S *QP, const S *G,
                                 const StepContext &ctx, S *F) const {
   S UB[kMaxComponents];
-  boundaryState(f, c, UP, ctx, UB);
+  boundaryState(f, c, UP, G, ctx, UB);
   FlowFace<S> fc = face(f, c, c, UP, (const S *)UB, QP, QP, G, &bcs_[f.region], ctx);
   for (const FlowTerm *t : faceTerms_) t->faceFlux(fc, F);
 }
@@ -142,7 +143,7 @@ void MixtureFlow::boundaryGlobalResidualT(const FaceGeom &f, const CellGeom &c, 
                                           const StepContext &ctx, S *RG) const {
   if (boundaryGlobalTerms_.empty()) return;
   S UB[kMaxComponents];
-  boundaryState(f, c, UP, ctx, UB);
+  boundaryState(f, c, UP, G, ctx, UB);
   for (const FlowTerm *t : boundaryGlobalTerms_)
     t->boundaryGlobalResidual(f, bcs_[f.region], UP, UB, G, ctx, RG);
 }

@@ -3,7 +3,7 @@
 namespace holdfast {
 
 PetscErrorCode RhieChowContinuity::create(MPI_Comm comm, const Layout *layout, bool harmonic,
-                                          const PorousMedium *porous, const GravityPotential *body,
+                                          const PorousMedium *porous, const BodyForce *body,
                                           const UpwindWeight *upwind, std::unique_ptr<FlowTerm> *term) {
   auto t = std::make_unique<RhieChowContinuity>();
   PetscBool transient = PETSC_TRUE, harm = harmonic ? PETSC_TRUE : PETSC_FALSE;

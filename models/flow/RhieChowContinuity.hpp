@@ -5,7 +5,7 @@
 // Boundary faces carry the inlet's or outflow's velocity, the outlet's Rhie-Chow flux, nothing through
 // walls. The term publishes the volume flux and the donor weight for the terms after it.
 #include "models/flow/FlowTerm.hpp"
-#include "models/flow/GravityPotential.hpp"
+#include "models/flow/BodyForce.hpp"
 #include "models/flow/RhieChowFlux.hpp"
 #include "models/flow/UpwindWeight.hpp"
 #include <memory>
@@ -17,7 +17,7 @@ public:
   // Reads -flow_rhiechow_*; harmonic: the default of the face coefficient. The layout, porous medium, body
   // force and upwind switch are the flow's, which outlive the term.
   static PetscErrorCode create(MPI_Comm comm, const Layout *layout, bool harmonic, const PorousMedium *porous,
-                               const GravityPotential *body, const UpwindWeight *upwind,
+                               const BodyForce *body, const UpwindWeight *upwind,
                                std::unique_ptr<FlowTerm> *term);
 
   // The pressure enters through the balanced difference and its reconstruction, never its own gradient.
@@ -36,7 +36,7 @@ public:
         Fv *= porous_->continuityScale(face.nf);
       } else if (kind == BoundaryKind::Outlet) {
         const S D = coefficient(face.cl, UL, face.rhoL, face.muL, face.mL, face.ctx);
-        const S delta = UR[ip_] - UL[ip_] + face.rhoL * body_->difference(d);
+        const S delta = UR[ip_] - UL[ip_] + body_->weight(face.rhoL, face.cl.x, d, face.G, face.ctx);
         S un = 0.0, Bd = 0.0;
         for (int k = 0; k < dim; ++k) {
           un += UL[iv_ + k] * n[k];
@@ -48,7 +48,7 @@ public:
       const double lam = f.lambda;
       const S DL = coefficient(face.cl, UL, face.rhoL, face.muL, face.mL, face.ctx);
       const S DR = coefficient(face.cr, UR, face.rhoR, face.muR, face.mR, face.ctx);
-      const S delta = UR[ip_] - UL[ip_] + face.rhoF * body_->difference(d);
+      const S delta = UR[ip_] - UL[ip_] + body_->weight(face.rhoF, face.cl.x, d, face.G, face.ctx);
       S un = 0.0, Bd = 0.0;
       for (int k = 0; k < dim; ++k) {
         un += ((1.0 - lam) * UL[iv_ + k] + lam * UR[iv_ + k]) * n[k];
@@ -73,7 +73,7 @@ private:
   RhieChowFlux rhieChow_;
   const Layout *layout_ = nullptr;
   const PorousMedium *porous_ = nullptr;
-  const GravityPotential *body_ = nullptr;
+  const BodyForce *body_ = nullptr;
   const UpwindWeight *upwind_ = nullptr;
   int iv_ = 0, ip_ = 0; // offsets of the velocity and the pressure
 };

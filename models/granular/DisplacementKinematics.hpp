@@ -35,7 +35,8 @@ public:
                    double *out) const override;
 
   template <class S>
-  void faceDifferencesT(const FaceGeom &, const S *UL, const S *UR, const S *, S *delta) const {
+  void faceDifferencesT(const FaceGeom &, const CellGeom &, const CellGeom &, const S *UL, const S *UR,
+                        const S *, const StepContext &, S *delta) const {
     for (int k = 0; k < 2; ++k) delta[k] = UR[k] - UL[k];
   }
   template <class S>

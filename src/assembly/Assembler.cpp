@@ -239,7 +239,8 @@ void Assembler::gradients(const PetscScalar *U, const StepContext &ctx) {
   for (const FaceGeom &f : mesh_.faces) {
     const double w = 1.0 / (f.dist * f.dist);
     if (f.right >= 0)
-      phys_.faceDifferences(f, cellState(U, f.left), cellState(U, f.right), G_.data(), delta.data());
+      phys_.faceDifferences(f, mesh_.cells[f.left], mesh_.cells[f.right], cellState(U, f.left),
+                            cellState(U, f.right), G_.data(), ctx, delta.data());
     else
       phys_.boundaryDifferences(f, mesh_.cells[f.left], cellState(U, f.left), G_.data(), ctx, delta.data());
     for (int s = 0; s < 2; ++s) {
@@ -284,10 +285,11 @@ template <class AD> void Assembler::gradientDerivatives(const PetscScalar *U, co
         ++j;
         const double *un = cellState(U, f.left == c ? f.right : f.left);
         for (int k = 0; k < nc_; ++k) UN[k] = AD(nvar, j * nc_ + k, un[k]);
+        const CellGeom &cl = mesh_.cells[f.left], &cr = mesh_.cells[f.right];
         if (f.left == c)
-          phys_.faceDifferences(f, UP.data(), UN.data(), GA.data(), delta.data());
+          phys_.faceDifferences(f, cl, cr, UP.data(), UN.data(), GA.data(), ctx, delta.data());
         else
-          phys_.faceDifferences(f, UN.data(), UP.data(), GA.data(), delta.data());
+          phys_.faceDifferences(f, cl, cr, UN.data(), UP.data(), GA.data(), ctx, delta.data());
       } else
         phys_.boundaryDifferences(f, mesh_.cells[c], UP.data(), GA.data(), ctx, delta.data());
       for (int q = 0; q < nq_; ++q) {

@@ -86,7 +86,8 @@ public:
     G[1] = -0.4;
   }
   template <class S>
-  void faceDifferencesT(const FaceGeom &f, const S *UL, const S *UR, const S *G, S *d) const {
+  void faceDifferencesT(const FaceGeom &f, const CellGeom &, const CellGeom &, const S *UL, const S *UR,
+                        const S *G, const StepContext &, S *d) const {
     d[0] = UR[0] - UL[0] + G[0] * G[1] * f.d[0] + G[1] * f.d[1];
   }
   template <class S>
