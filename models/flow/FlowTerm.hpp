@@ -29,7 +29,8 @@ template <class S> struct FlowFace {
   const FaceGeom &f;
   const CellGeom &cl, &cr;
   const S *UL, *UR, *QL, *QR;
-  const S *G; // the global unknowns
+  const S *BL, *BR; // the cells' reconstructed balanced force grad p - rho b (dim components each)
+  const S *G;       // the global unknowns
   const BoundaryCondition *bc;
   const StepContext &ctx;
   bool boundary;
@@ -51,6 +52,7 @@ template <class S> struct FlowFace {
 template <class S> struct FlowCell {
   const CellGeom &c;
   const S *U, *Udot, *Q; // Udot and Q are null in cellGlobalResidual: a global row reads the state only
+  const S *balanced;     // the reconstructed balanced force grad p - rho b (null in cellGlobalResidual)
   const S *G, *Gdot;     // the global unknowns and their rates (Gdot null in cellGlobalResidual)
   S heavy, heavyRate; // the heavy phase's fraction and its rate (0 without a fraction; 0 in the global rows)
   S rho;              // the cell's density [kg/m^3]

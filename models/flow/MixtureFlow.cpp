@@ -31,7 +31,7 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
   if (granular) m->phase_ = "soil";
   std::unique_ptr<FlowTerm> term;
   PetscCall(
-      RhieChowContinuity::create(comm, &m->layout_, granular, &m->porous_, &m->body_, &m->upwind_, &term));
+      RhieChowContinuity::create(comm, m->layout_, granular, &m->porous_, &m->body_, &m->upwind_, &term));
   m->terms_.push_back(std::move(term));
   if (freeSurface) {
     PetscCall(FractionTransport::create(comm, m->phase_, &m->layout_, &m->mix_, &m->porous_, &term));
@@ -222,7 +222,7 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
   else
     m->stress_ = std::make_unique<NewtonianMixtureStress>(&m->mix_);
   m->stress_->faceAverage.kind = (FaceViscosityKind)faceViscosity;
-  PetscCall(MomentumTerm::create(comm, &m->layout_, &m->mix_, &m->porous_, m->stress_.get(), &term));
+  PetscCall(MomentumTerm::create(comm, m->layout_, &m->mix_, &m->porous_, m->stress_.get(), &term));
   m->terms_.push_back(std::move(term));
   if (m->porous_.active()) m->terms_.push_back(PorousResistanceTerm::create(m->layout_, &m->porous_));
   if (mms) m->terms_.push_back(ManufacturedSourceTerm::create(dim, &m->mms_));

@@ -73,7 +73,21 @@ FlowFace<S> MixtureFlow::face(const FaceGeom &f, const CellGeom &cl, const CellG
   const bool boundary = bc != nullptr;
   double dperp = 0;
   for (int k = 0; k < dim_ && boundary; ++k) dperp += f.d[k] * f.n[k];
-  FlowFace<S> face{f, cl, cr, UL, UR, QL, QR, G, bc, ctx, boundary, boundary ? dperp : f.dist};
+  const int balanced = layout_.components * dim_;
+  FlowFace<S> face{f,
+                   cl,
+                   cr,
+                   UL,
+                   UR,
+                   QL,
+                   QR,
+                   QL + balanced,
+                   QR + balanced,
+                   G,
+                   bc,
+                   ctx,
+                   boundary,
+                   boundary ? dperp : f.dist};
   face.rhoL = mix_.rho(heavy(UL));
   face.muL = stress_->cellViscosity(cl, UL, QL, heavy(UL), ctx);
   face.mL = material(cl);
@@ -119,7 +133,7 @@ void MixtureFlow::cellResidualT(const CellGeom &c, const S *U, const S *Udot, co
   const S cw = heavy(U);
   const PorousMaterial m = material(c);
   S force[3] = {0.0, 0.0, 0.0};
-  const FlowCell<S> cell{c, U, Udot, Q, G, Gdot, cw, heavy(Udot), mix_.rho(cw), m, ctx, force};
+  const FlowCell<S> cell{c, U, Udot, Q, Q + nc * dim_, G, Gdot, cw, heavy(Udot), mix_.rho(cw), m, ctx, force};
   for (const FlowTerm *t : cellTerms_) t->cellResidual(cell, R);
   for (int i = 0; i < dim_; ++i) R[iv_ + i] = c.volume * force[i];
 }
@@ -134,7 +148,8 @@ void MixtureFlow::cellGlobalResidualT(const CellGeom &c, const S *U, const S *G,
                                       S *RG) const {
   const S cw = heavy(U);
   const PorousMaterial m = material(c);
-  const FlowCell<S> cell{c, U, nullptr, nullptr, G, nullptr, cw, S(0.0), mix_.rho(cw), m, ctx, nullptr};
+  const FlowCell<S> cell{c,  U,      nullptr,      nullptr, nullptr, G,      nullptr,
+                         cw, S(0.0), mix_.rho(cw), m,       ctx,     nullptr};
   for (const FlowTerm *t : cellGlobalTerms_) t->cellGlobalResidual(cell, RG);
 }
 

@@ -2,7 +2,7 @@
 
 namespace holdfast {
 
-PetscErrorCode MomentumTerm::create(MPI_Comm comm, const Layout *layout, const MixtureProperties *mix,
+PetscErrorCode MomentumTerm::create(MPI_Comm comm, const Layout &layout, const MixtureProperties *mix,
                                     const PorousMedium *porous, const StressModel *stress,
                                     std::unique_ptr<FlowTerm> *term) {
   auto t = std::make_unique<MomentumTerm>();
@@ -17,11 +17,11 @@ PetscErrorCode MomentumTerm::create(MPI_Comm comm, const Layout *layout, const M
   PetscCheck(cs.blending >= 0 && cs.blending <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-flow_blending must lie in [0, 1], got %g", cs.blending);
   cs.kind = (ConvectionKind)convection;
-  t->layout_ = layout;
+  t->dim_ = layout.dim;
   t->mix_ = mix;
   t->porous_ = porous;
   t->stress_ = stress;
-  t->iv_ = layout->fields[layout->find(FieldRole::Velocity)].offset;
+  t->iv_ = layout.fields[layout.find(FieldRole::Velocity)].offset;
   *term = std::move(t);
   return 0;
 }

@@ -17,15 +17,15 @@ namespace holdfast {
 
 class MomentumTerm : public FlowTermT<MomentumTerm> {
 public:
-  // Reads -flow_convection and -flow_blending. The layout, mixture, porous medium and stress model are
-  // the flow's, which outlive the term.
-  static PetscErrorCode create(MPI_Comm comm, const Layout *layout, const MixtureProperties *mix,
+  // Reads -flow_convection and -flow_blending. The mixture, porous medium and stress model are the
+  // flow's, which outlive the term.
+  static PetscErrorCode create(MPI_Comm comm, const Layout &layout, const MixtureProperties *mix,
                                const PorousMedium *porous, const StressModel *stress,
                                std::unique_ptr<FlowTerm> *term);
 
   template <class S> void faceFluxT(FlowFace<S> &face, S *F) const {
     const FaceGeom &f = face.f;
-    const int dim = layout_->dim;
+    const int dim = dim_;
     const S *UL = face.UL, *UR = face.UR, *QL = face.QL, *QR = face.QR;
     const double *n = f.n;
     const MomentumScales scale = porous_->faceScales(face.nf);
@@ -64,23 +64,22 @@ public:
   }
 
   template <class S> void cellResidualT(const FlowCell<S> &cell, S *) const {
-    const int dim = layout_->dim, nc = layout_->components;
+    const int dim = dim_;
     const double added = porous_->addedMassScale(cell.m),
                  transient = porous_->cellScales(cell.m).transient - added;
     const S &rho = cell.rho;
     for (int i = 0; i < dim; ++i)
       cell.force[i] += transient * (rho * cell.Udot[iv_ + i] +
                                     cell.U[iv_ + i] * mix_->drhodc(cell.heavy) * cell.heavyRate) +
-                       added * rho * cell.Udot[iv_ + i] + cell.Q[nc * dim + i];
+                       added * rho * cell.Udot[iv_ + i] + cell.balanced[i];
   }
 
 private:
   ConvectionScheme convection_;
-  const Layout *layout_ = nullptr;
   const MixtureProperties *mix_ = nullptr;
   const PorousMedium *porous_ = nullptr;
   const StressModel *stress_ = nullptr;
-  int iv_ = 0; // offset of the velocity
+  int dim_ = 2, iv_ = 0; // offset of the velocity
 };
 
 } // namespace holdfast

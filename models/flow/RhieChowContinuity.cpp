@@ -2,7 +2,7 @@
 
 namespace holdfast {
 
-PetscErrorCode RhieChowContinuity::create(MPI_Comm comm, const Layout *layout, bool harmonic,
+PetscErrorCode RhieChowContinuity::create(MPI_Comm comm, const Layout &layout, bool harmonic,
                                           const PorousMedium *porous, const BodyForce *body,
                                           const UpwindWeight *upwind, std::unique_ptr<FlowTerm> *term) {
   auto t = std::make_unique<RhieChowContinuity>();
@@ -19,12 +19,12 @@ PetscErrorCode RhieChowContinuity::create(MPI_Comm comm, const Layout *layout, b
   PetscOptionsEnd();
   t->rhieChow_.transient = transient;
   t->rhieChow_.harmonic = harm;
-  t->layout_ = layout;
+  t->dim_ = layout.dim;
   t->porous_ = porous;
   t->body_ = body;
   t->upwind_ = upwind;
-  t->iv_ = layout->fields[layout->find(FieldRole::Velocity)].offset;
-  t->ip_ = layout->fields[layout->find(FieldRole::Pressure)].offset;
+  t->iv_ = layout.fields[layout.find(FieldRole::Velocity)].offset;
+  t->ip_ = layout.fields[layout.find(FieldRole::Pressure)].offset;
   *term = std::move(t);
   return 0;
 }

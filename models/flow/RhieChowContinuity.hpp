@@ -14,9 +14,9 @@ namespace holdfast {
 
 class RhieChowContinuity : public FlowTermT<RhieChowContinuity> {
 public:
-  // Reads -flow_rhiechow_*; harmonic: the default of the face coefficient. The layout, porous medium, body
-  // force and upwind switch are the flow's, which outlive the term.
-  static PetscErrorCode create(MPI_Comm comm, const Layout *layout, bool harmonic, const PorousMedium *porous,
+  // Reads -flow_rhiechow_*; harmonic: the default of the face coefficient. The porous medium, body force
+  // and upwind switch are the flow's, which outlive the term.
+  static PetscErrorCode create(MPI_Comm comm, const Layout &layout, bool harmonic, const PorousMedium *porous,
                                const BodyForce *body, const UpwindWeight *upwind,
                                std::unique_ptr<FlowTerm> *term);
 
@@ -25,7 +25,7 @@ public:
 
   template <class S> void faceFluxT(FlowFace<S> &face, S *F) const {
     const FaceGeom &f = face.f;
-    const int dim = layout_->dim, nc = layout_->components;
+    const int dim = dim_;
     const S *UL = face.UL, *UR = face.UR;
     const double *n = f.n, *d = f.d, dist = f.dist;
     S Fv = 0.0;
@@ -40,7 +40,7 @@ public:
         S un = 0.0, Bd = 0.0;
         for (int k = 0; k < dim; ++k) {
           un += UL[iv_ + k] * n[k];
-          Bd += face.QL[nc * dim + k] * d[k] / dist;
+          Bd += face.BL[k] * d[k] / dist;
         }
         Fv = porous_->continuityScale(face.nf) * rhieChow_.flux(f.area, un, D, delta, Bd, dist);
       }
@@ -52,7 +52,7 @@ public:
       S un = 0.0, Bd = 0.0;
       for (int k = 0; k < dim; ++k) {
         un += ((1.0 - lam) * UL[iv_ + k] + lam * UR[iv_ + k]) * n[k];
-        Bd += ((1.0 - lam) * face.QL[nc * dim + k] + lam * face.QR[nc * dim + k]) * (d[k] / dist);
+        Bd += ((1.0 - lam) * face.BL[k] + lam * face.BR[k]) * (d[k] / dist);
       }
       Fv = porous_->continuityScale(face.nf) *
            rhieChow_.flux(f.area, un, rhieChow_.faceCoefficient(DL, DR, lam), delta, Bd, dist);
@@ -66,16 +66,15 @@ private:
   template <class S>
   S coefficient(const CellGeom &c, const S *U, const S &rho, const S &mu, const PorousMaterial &m,
                 const StepContext &ctx) const {
-    return rhieChow_.coefficient(c, &U[iv_], layout_->dim, rho, mu, ctx.operatorStep(),
-                                 porous_->cellScales(m), porous_->resistance(m, &U[iv_], layout_->dim));
+    return rhieChow_.coefficient(c, &U[iv_], dim_, rho, mu, ctx.operatorStep(), porous_->cellScales(m),
+                                 porous_->resistance(m, &U[iv_], dim_));
   }
 
   RhieChowFlux rhieChow_;
-  const Layout *layout_ = nullptr;
   const PorousMedium *porous_ = nullptr;
   const BodyForce *body_ = nullptr;
   const UpwindWeight *upwind_ = nullptr;
-  int iv_ = 0, ip_ = 0; // offsets of the velocity and the pressure
+  int dim_ = 2, iv_ = 0, ip_ = 0; // offsets of the velocity and the pressure
 };
 
 } // namespace holdfast

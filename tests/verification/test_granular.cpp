@@ -78,6 +78,9 @@ TEST(Granular, BuiCollapseAtTenTimesTheThesisStep) {
   EXPECT_GT(lo, -1e-6);
   EXPECT_LT(hi, 1 + 1e-6);
   EXPECT_GT(front, 0.2); // the column has started to spread
+  // and no faster than an ideal fluid would: Ritter's frictionless dam-break front x0 + 2 sqrt(g h0) t
+  // (Ritter 1892; column 0.2 x 0.1 m), which any friction or cohesion only slows (0.230 m measured).
+  EXPECT_LT(front, 0.2 + 2 * std::sqrt(9.81 * 0.1) * 0.1);
 }
 
 TEST(Granular, ContinuationInMcRunsTenTimesTheThesisStep) {
