@@ -5,8 +5,9 @@
 // shear stress continuous across the face, as a series of two layers does.
 namespace holdfast {
 
-enum class FaceViscosityKind { Arithmetic, Harmonic };
-inline const char *const kFaceViscosityNames[] = {"arithmetic", "harmonic"};
+// FaceState: not a mean, the stress model at the face's own state (StressModel).
+enum class FaceViscosityKind { Arithmetic, Harmonic, FaceState };
+inline const char *const kFaceViscosityNames[] = {"arithmetic", "harmonic", "face"};
 
 struct FaceViscosity {
   FaceViscosityKind kind = FaceViscosityKind::Arithmetic;

@@ -12,8 +12,8 @@ public:
   S cellViscosityT(const CellGeom &c, const S *, const S *, const S &, const StepContext &) const {
     return S(mms_->viscosityAt(c.x));
   }
-  template <class S> S faceViscosityT(const FaceGeom &f, const S &, const S &, bool) const {
-    return S(mms_->viscosityAt(f.x));
+  template <class S> S faceViscosityT(const FlowFace<S> &face) const {
+    return S(mms_->viscosityAt(face.f.x));
   }
 
 private:

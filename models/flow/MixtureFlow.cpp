@@ -94,8 +94,9 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
                              m->upwind_.velocityScale, &m->upwind_.velocityScale, NULL));
   PetscCall(PetscOptionsEList(
       "-flow_face_viscosity",
-      "Face viscosity from the cells': arithmetic or harmonic mean (default for granular)", NULL,
-      kFaceViscosityNames, 2, kFaceViscosityNames[faceViscosity], &faceViscosity, NULL));
+      "Face viscosity: arithmetic or harmonic mean of the cells' (harmonic: default for granular), or face "
+      "(the stress model at the face's pressure, fraction and strain rate)",
+      NULL, kFaceViscosityNames, 3, kFaceViscosityNames[faceViscosity], &faceViscosity, NULL));
   PetscCall(
       PetscOptionsEList("-flow_pressure_level",
                         "Level of the pressure: pin (zero in one cell), mean (zero mean, by a Lagrange "
@@ -220,8 +221,8 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
   else if (granular)
     PetscCall(DruckerPragerStress::create(comm, m->layout_, &m->mix_, &m->stress_));
   else
-    m->stress_ = std::make_unique<NewtonianMixtureStress>(&m->mix_);
-  m->stress_->faceAverage.kind = (FaceViscosityKind)faceViscosity;
+    m->stress_ = std::make_unique<NewtonianMixtureStress>(&m->mix_, dim, m->iv_, m->ip_, m->ic_);
+  m->stress_->faceRule = (FaceViscosityKind)faceViscosity;
   PetscCall(MomentumTerm::create(comm, m->layout_, &m->mix_, &m->porous_, m->stress_.get(), &term));
   m->terms_.push_back(std::move(term));
   if (m->porous_.active()) m->terms_.push_back(PorousResistanceTerm::create(m->layout_, &m->porous_));

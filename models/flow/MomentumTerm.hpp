@@ -30,7 +30,7 @@ public:
     const double *n = f.n;
     const MomentumScales scale = porous_->faceScales(face.nf);
     const S mdot = scale.convection * face.rhoConv * face.Fv;
-    const S muF = stress_->faceViscosity(f, face.muL, face.muR, face.boundary);
+    const S muF = stress_->faceViscosity(face);
     if (face.boundary) { // upwind convection; the transposed part of the stress from the cell gradient
       const bool outflow = value(face.Fv) >= 0;
       for (int i = 0; i < dim; ++i) {

@@ -19,12 +19,12 @@ public:
 
   template <class S>
   S cellViscosityT(const CellGeom &, const S *U, const S *Q, const S &heavy, const StepContext &ctx) const {
-    const S *gradV = &Q[iv_ * dim_];
-    if (ctx.nonlinearIteration < 0 || ctx.nonlinearIteration >= rheology_.picardIterations)
-      return mix_->mu(heavy, rheology_.viscosity(U[ip_], gradV, dim_, ctx.time));
-    double grad[9];
-    for (int k = 0; k < dim_ * dim_; ++k) grad[k] = value(gradV[k]);
-    return mix_->mu(heavy, S(rheology_.viscosity(value(U[ip_]), grad, dim_, ctx.time)));
+    return viscosity(U[ip_], &Q[iv_ * dim_], heavy, ctx);
+  }
+  // The soil's viscosity at the face's own pressure and strain rate, in the mixture rule of its fraction.
+  template <class S> S faceStateViscosityT(const FlowFace<S> &face) const {
+    const FaceState<S> s(face, dim_, iv_, ip_, ic_);
+    return viscosity(s.pressure, s.grad, s.heavy, face.ctx);
   }
   std::vector<std::string> derivedFields() const override { return {"strain_rate", "viscosity"}; }
   void cellDerived(const CellGeom &c, const double *U, const double *Q, double time,
@@ -36,6 +36,14 @@ public:
   }
 
 private:
+  template <class S> S viscosity(const S &p, const S *gradV, const S &heavy, const StepContext &ctx) const {
+    if (ctx.nonlinearIteration < 0 || ctx.nonlinearIteration >= rheology_.picardIterations)
+      return mix_->mu(heavy, rheology_.viscosity(p, gradV, dim_, ctx.time));
+    double grad[9];
+    for (int k = 0; k < dim_ * dim_; ++k) grad[k] = value(gradV[k]);
+    return mix_->mu(heavy, S(rheology_.viscosity(value(p), grad, dim_, ctx.time)));
+  }
+
   GranularRheology rheology_;
   const MixtureProperties *mix_ = nullptr; // the flow's, which outlives the model
   int dim_ = 2, iv_ = 0, ip_ = 0, ic_ = 0; // offsets of the velocity, pressure and soil fraction

@@ -209,10 +209,11 @@ TEST(Jacobian, GranularSoil) {
   // m_c = 1e-2 s (m_c lambda_dot ~ 1e-4: the series branch; the advective displacement carried by the
   // elliptic solid velocity) and to 1 1/s with m_c = 1e2 s (the exponential branch, the conservative
   // displacement carried by c_S v). unit_closures checks the closures' derivatives at lambda_dot ~ 1e-7 1/s
-  // and ~1 1/s.
+  // and ~1 1/s. The last regime takes each face's viscosity from the face's own pressure and strain rate.
   for (const char *regime : {"-granular_mc 1e-2 -granular_strain_rate_floor 1e-2 -granular_displacement "
                              "-granular_displacement_velocity elliptic -granular_displacement_form advective",
-                             "-granular_mc 1e2 -granular_strain_rate_floor 1 -granular_displacement"}) {
+                             "-granular_mc 1e2 -granular_strain_rate_floor 1 -granular_displacement",
+                             "-granular_mc 1e2 -granular_strain_rate_floor 1 -flow_face_viscosity face"}) {
     auto sim =
         test::Scene("-holdfast_physics granular -dm_plex_box_faces 12,8 -dm_plex_box_upper 0.6,0.2 "
                     "-ic_soil_box 0,0.2,0,0.1 -ic_velocity 0.05,0.02 -vof_scheme upwind "
