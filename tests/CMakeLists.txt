@@ -68,3 +68,6 @@ add_test(NAME layering COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/
 
 holdfast_test(verify_pressure_level verification/test_pressure_level.cpp)
 holdfast_mpi_test(pressure_level verify_pressure_level)
+
+holdfast_test(verify_bingham verification/test_bingham.cpp)
+holdfast_mpi_test(bingham verify_bingham)

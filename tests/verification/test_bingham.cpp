@@ -1,0 +1,88 @@
+// Exact yield-stress solutions (issue 16): plane Bingham-Poiseuille flow, cases/bingham-channel (tau_y =
+// 2 Pa, mu_p = 1 Pa s, G = 10 Pa/m, half-width h = 0.5 m: a plug of half-width tau_y/G = 0.2 m at
+// 0.45 m/s). The Papanastasiou form tends to Bingham's law as m_c grows; the clipping form
+// max(min(tau_y/lambda_dot, mu_max), mu_min) to a plug with Newtonian layers of viscosity mu_min (the
+// stress is tau_y wherever 0 < lambda_dot < tau_y/mu_min, so sheared fluid has |tau| = mu_min lambda_dot).
+// Errors are L2 over the cells, relative to the plug speed; the measured figures are in docs/bingham.md.
+#include "../support/Scene.hpp"
+#include <algorithm>
+#include <cmath>
+#include <gtest/gtest.h>
+
+using namespace holdfast;
+
+namespace {
+
+constexpr double kG = 10, kTau = 2, kMu = 1, kH = 0.5,
+                 kPlug = kG * (kH - kTau / kG) * (kH - kTau / kG) / (2 * kMu);
+
+enum class Limit { Bingham, Clipped };
+
+double Exact(double y, Limit limit) {
+  const double y0 = kTau / kG, yp = std::max(std::fabs(y - kH), y0);
+  if (limit == Limit::Clipped) return kG / (2 * kMu) * (kH * kH - yp * yp);
+  return kG / (2 * kMu) * ((kH * kH - yp * yp) - 2 * y0 * (kH - yp));
+}
+
+// The steady channel on n cells across, with `extra` options; L2 error of the velocity over the limit's
+// plug speed.
+double ChannelError(int n, const std::string &extra, Limit limit = Limit::Bingham) {
+  const std::string out = "out/test_bingham";
+  test::Scene("-options_file " HOLDFAST_SOURCE_DIR "/cases/bingham-channel/scene.opts -dm_plex_box_faces 2," +
+              std::to_string(n) + " -holdfast_output " + out + " " + extra);
+  const test::Table t = test::LoadTable(out + "/cells.0001.csv", 1);
+  const size_t y = t.column("y"), u = t.column("velocity_x"), v = t.column("velocity_y");
+  double e2 = 0, vmax = 0;
+  for (const auto &r : t.rows) {
+    e2 += std::pow(r[u] - Exact(r[y], limit), 2);
+    vmax = std::max(vmax, std::fabs(r[v]));
+  }
+  EXPECT_LT(vmax, 1e-10 * kPlug) << "fully developed: no cross flow";
+  const double e = std::sqrt(e2 / t.rows.size()) / Exact(kH, limit);
+  PetscPrintf(PETSC_COMM_WORLD, "channel %3d cells, %s: relative L2 error %.3e\n", n, extra.c_str(), e);
+  return e;
+}
+
+} // namespace
+
+TEST(Bingham, PoiseuilleFaceStateRuleIsSecondOrder) {
+  // The face's own strain rate and pressure: measured 5.38e-3, 1.34e-3 (order 2.00).
+  const double e20 = ChannelError(20, ""), e40 = ChannelError(40, "");
+  EXPECT_GT(test::Order(e20, e40), 1.95);
+  EXPECT_LT(e40, 1.45e-3);
+}
+
+TEST(Bingham, PoiseuilleMeansOfCellViscositiesAreFirstOrder) {
+  // Means of the cells' viscosities smear the yield surface over a cell: measured order 0.96 (harmonic),
+  // 1.17 (arithmetic) from 20 to 40 cells, with errors 5.6 and 26 times the face rule's at 40.
+  const double face = ChannelError(40, "");
+  const double h20 = ChannelError(20, "-flow_face_viscosity harmonic"),
+               h40 = ChannelError(40, "-flow_face_viscosity harmonic");
+  const double a20 = ChannelError(20, "-flow_face_viscosity arithmetic"),
+               a40 = ChannelError(40, "-flow_face_viscosity arithmetic");
+  EXPECT_NEAR(test::Order(h20, h40), 0.96, 0.1);
+  EXPECT_NEAR(test::Order(a20, a40), 1.17, 0.1);
+  EXPECT_GT(h40 / face, 5);
+  EXPECT_GT(a40 / face, 20);
+}
+
+TEST(Bingham, PapanastasiouErrorShrinksWithMc) {
+  // On 80 cells: the regularisation error ~ 1/m_c until the mesh's (measured 2.30e-2, 2.47e-3, 4.39e-4,
+  // 3.36e-4 for m_c = 10, 1e2, 1e3, 1e5 s).
+  double previous = 1;
+  for (const char *mc : {"10", "1e2", "1e3", "1e5"}) {
+    const double e = ChannelError(80, std::string("-granular_mc ") + mc);
+    EXPECT_LT(e, previous) << "m_c = " << mc;
+    previous = e;
+  }
+  EXPECT_LT(ChannelError(80, "-granular_mc 1e2"), 0.15 * ChannelError(80, "-granular_mc 10"));
+}
+
+TEST(Bingham, ClippingConvergesToItsOwnLimitAtFirstOrder) {
+  // The clipped law's limit has a jump of the shear rate at the yield surface: first order (measured
+  // 3.02e-2, 1.51e-2, order 1.00, with mu_max = 1e4 Pa s).
+  const std::string clip = "-granular_regularisation clipping -granular_viscosity_max 1e4";
+  const double e20 = ChannelError(20, clip, Limit::Clipped), e40 = ChannelError(40, clip, Limit::Clipped);
+  EXPECT_NEAR(test::Order(e20, e40), 1.0, 0.05);
+  EXPECT_LT(e40, 1.6e-2);
+}
