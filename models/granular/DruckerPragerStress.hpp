@@ -21,10 +21,17 @@ public:
   S cellViscosityT(const CellGeom &, const S *U, const S *Q, const S &heavy, const StepContext &ctx) const {
     return viscosity(U[ip_], &Q[iv_ * dim_], heavy, ctx);
   }
-  // The soil's viscosity at the face's own pressure and strain rate, in the mixture rule of its fraction.
+  // The soil's viscosity at the face's own pressure and strain rate; the phases combined as the harmonic
+  // mean of the two cells' mixtures with it, so that at a soil/air interface the face is as soft as the
+  // harmonic mean makes it (a linear face fraction would glue the air to the soil, as the arithmetic mean
+  // does), and inside the soil the face viscosity is the closure's at the face.
   template <class S> S faceStateViscosityT(const FlowFace<S> &face) const {
-    const FaceState<S> s(face, dim_, iv_, ip_, ic_);
-    return viscosity(s.pressure, s.grad, s.heavy, face.ctx);
+    const FaceState<S> s(face, dim_, iv_, ip_, -1);
+    const S soil = soilViscosity(s.pressure, s.grad, face.ctx);
+    const S muL = mix_->mu(face.UL[ic_], soil);
+    if (face.boundary) return muL;
+    return FaceViscosity{FaceViscosityKind::Harmonic}.average(muL, mix_->mu(face.UR[ic_], soil),
+                                                              face.f.lambda);
   }
   std::vector<std::string> derivedFields() const override { return {"strain_rate", "viscosity"}; }
   void cellDerived(const CellGeom &c, const double *U, const double *Q, double time,
@@ -36,12 +43,16 @@ public:
   }
 
 private:
-  template <class S> S viscosity(const S &p, const S *gradV, const S &heavy, const StepContext &ctx) const {
+  // The soil's viscosity at pressure p and velocity gradient gradV (a constant in a Picard iteration).
+  template <class S> S soilViscosity(const S &p, const S *gradV, const StepContext &ctx) const {
     if (ctx.nonlinearIteration < 0 || ctx.nonlinearIteration >= rheology_.picardIterations)
-      return mix_->mu(heavy, rheology_.viscosity(p, gradV, dim_, ctx.time));
+      return rheology_.viscosity(p, gradV, dim_, ctx.time);
     double grad[9];
     for (int k = 0; k < dim_ * dim_; ++k) grad[k] = value(gradV[k]);
-    return mix_->mu(heavy, S(rheology_.viscosity(value(p), grad, dim_, ctx.time)));
+    return S(rheology_.viscosity(value(p), grad, dim_, ctx.time));
+  }
+  template <class S> S viscosity(const S &p, const S *gradV, const S &heavy, const StepContext &ctx) const {
+    return mix_->mu(heavy, soilViscosity(p, gradV, ctx));
   }
 
   GranularRheology rheology_;

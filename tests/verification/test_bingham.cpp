@@ -3,7 +3,9 @@
 // 0.45 m/s). The Papanastasiou form tends to Bingham's law as m_c grows; the clipping form
 // max(min(tau_y/lambda_dot, mu_max), mu_min) to a plug with Newtonian layers of viscosity mu_min (the
 // stress is tau_y wherever 0 < lambda_dot < tau_y/mu_min, so sheared fluid has |tau| = mu_min lambda_dot).
-// Errors are L2 over the cells, relative to the plug speed; the measured figures are in docs/bingham.md.
+// A Drucker-Prager layer on a slope (cases/drucker-prager-slope) rests below its critical angle and slides
+// with a closed-form profile above it. Errors are L2 over the cells, relative to the plug (surface) speed;
+// the measured figures are in docs/bingham.md.
 #include "../support/Scene.hpp"
 #include <algorithm>
 #include <cmath>
@@ -85,4 +87,56 @@ TEST(Bingham, ClippingConvergesToItsOwnLimitAtFirstOrder) {
   const double e20 = ChannelError(20, clip, Limit::Clipped), e40 = ChannelError(40, clip, Limit::Clipped);
   EXPECT_NEAR(test::Order(e20, e40), 1.0, 0.05);
   EXPECT_LT(e40, 1.6e-2);
+}
+
+namespace {
+
+// cases/drucker-prager-slope: a cohesionless layer (phi = 20 degrees: tan(beta_c) = 3 alpha_phi) of depth
+// D = 1 m under gravity turned beta from the bed's normal. Above beta_c it slides with
+// mu_min u'(z) = rho g (sin beta - 3 alpha_phi cos beta) z at depth z; returns the L2 error over the
+// surface speed, and the largest speed.
+double SlopeError(int n, double betaDegrees, const std::string &extra, double *maxSpeed) {
+  const std::string out = "out/test_bingham_slope";
+  const double b = betaDegrees * M_PI / 180, g = 10, rho = 1000, mu = 1000, D = 1;
+  char gravity[96];
+  std::snprintf(gravity, sizeof gravity, "%.17g,%.17g", g * std::sin(b), -g * std::cos(b));
+  test::Scene("-options_file " HOLDFAST_SOURCE_DIR
+              "/cases/drucker-prager-slope/scene.opts -dm_plex_box_faces 2," +
+              std::to_string(n) + " -flow_gravity " + gravity + " -holdfast_output " + out + " " + extra);
+  const double t = std::tan(20 * M_PI / 180), alpha3 = 3 * t / std::sqrt(9 + 12 * t * t);
+  const double K = rho * g * (std::sin(b) - alpha3 * std::cos(b)), surface = K * D * D / (2 * mu);
+  const test::Table tab = test::LoadTable(out + "/cells.0001.csv", 1);
+  const size_t y = tab.column("y"), u = tab.column("velocity_x"), v = tab.column("velocity_y");
+  double e2 = 0;
+  *maxSpeed = 0;
+  for (const auto &r : tab.rows) {
+    const double z = D - r[y];
+    e2 += std::pow(r[u] - K * (D * D - z * z) / (2 * mu), 2);
+    *maxSpeed = std::max(*maxSpeed, std::hypot(r[u], r[v]));
+  }
+  const double e = std::sqrt(e2 / tab.rows.size()) / std::fabs(surface);
+  PetscPrintf(PETSC_COMM_WORLD,
+              "slope %.0f degrees, %3d cells, %s: relative L2 error %.3e, max speed %.3e m/s\n", betaDegrees, n,
+              extra.c_str(), e, *maxSpeed);
+  return e;
+}
+
+} // namespace
+
+TEST(DruckerPragerSlope, SlidesAboveTheCriticalAngleWithTheExactProfile) {
+  // 30 degrees > beta_c = 18.6: yielded at every depth (no plug), so every face rule is second order
+  // (measured 6.25e-4, 1.56e-4 relative, order 2.00; surface speed 1.047 m/s).
+  double speed;
+  const double e20 = SlopeError(20, 30, "", &speed), e40 = SlopeError(40, 30, "", &speed);
+  EXPECT_GT(test::Order(e20, e40), 1.95);
+  EXPECT_LT(e40, 1.7e-4);
+  EXPECT_NEAR(speed, 1.047, 2e-3);
+}
+
+TEST(DruckerPragerSlope, RestsBelowTheCriticalAngle) {
+  // 10 degrees < beta_c: the regularised layer creeps at tan(beta)/(3 alpha_phi m_c) per second, a few
+  // micrometres per second at m_c = 1e5 s (measured 7.3e-6 m/s on 20 cells).
+  double speed;
+  SlopeError(20, 10, "", &speed);
+  EXPECT_LT(speed, 1e-5);
 }
