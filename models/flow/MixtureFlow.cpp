@@ -221,7 +221,7 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
   else if (granular)
     PetscCall(DruckerPragerStress::create(comm, m->layout_, &m->mix_, &m->stress_));
   else
-    m->stress_ = std::make_unique<NewtonianMixtureStress>(&m->mix_, dim, m->iv_, m->ip_, m->ic_);
+    m->stress_ = std::make_unique<NewtonianMixtureStress>(&m->mix_);
   m->stress_->faceRule = (FaceViscosityKind)faceViscosity;
   PetscCall(MomentumTerm::create(comm, m->layout_, &m->mix_, &m->porous_, m->stress_.get(), &term));
   m->terms_.push_back(std::move(term));

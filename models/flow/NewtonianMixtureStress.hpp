@@ -8,20 +8,20 @@ namespace holdfast {
 
 class NewtonianMixtureStress : public StressModelT<NewtonianMixtureStress> {
 public:
-  // ip, ic: offsets of the pressure and the heavy fraction (-1: one fluid)
-  NewtonianMixtureStress(const MixtureProperties *mix, int dim, int iv, int ip, int ic)
-      : mix_(mix), dim_(dim), iv_(iv), ip_(ip), ic_(ic) {}
+  explicit NewtonianMixtureStress(const MixtureProperties *mix) : mix_(mix) {}
   template <class S>
   S cellViscosityT(const CellGeom &, const S *, const S *, const S &heavy, const StepContext &) const {
     return mix_->mu(heavy);
   }
+  // A Newtonian viscosity has no state of the face to be evaluated at but the fraction, and the phases
+  // combine as the harmonic mean of the cells' (as the soil's face rule combines them).
   template <class S> S faceStateViscosityT(const FlowFace<S> &face) const {
-    return mix_->mu(FaceState<S>(face, dim_, iv_, ip_, ic_).heavy);
+    if (face.boundary) return face.muL;
+    return FaceViscosity{FaceViscosityKind::Harmonic}.average(face.muL, face.muR, face.f.lambda);
   }
 
 private:
   const MixtureProperties *mix_; // the flow's, which outlives the model
-  int dim_, iv_, ip_, ic_;
 };
 
 } // namespace holdfast
