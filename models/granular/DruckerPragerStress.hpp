@@ -7,6 +7,7 @@
 #include "models/flow/MixtureProperties.hpp"
 #include "models/flow/StressModel.hpp"
 #include "models/granular/GranularRheology.hpp"
+#include <algorithm>
 #include <memory>
 
 namespace holdfast {
@@ -21,17 +22,22 @@ public:
   S cellViscosityT(const CellGeom &, const S *U, const S *Q, const S &heavy, const StepContext &ctx) const {
     return viscosity(U[ip_], &Q[iv_ * dim_], heavy, ctx);
   }
-  // The soil's viscosity at the face's own pressure and strain rate; the phases combined as the harmonic
-  // mean of the two cells' mixtures with it, so that at a soil/air interface the face is as soft as the
-  // harmonic mean makes it (a linear face fraction would glue the air to the soil, as the arithmetic mean
-  // does), and inside the soil the face viscosity is the closure's at the face.
+  // Inside the soil (both cells' soil fraction above kSoilInside), the soil's viscosity at the face's own
+  // pressure and strain rate; at and beside the soil/air interface the harmonic mean of the cells': there
+  // the face's strain rate is the air's, and the closure evaluated with it made Newton stall
+  // (docs/bingham.md).
   template <class S> S faceStateViscosityT(const FlowFace<S> &face) const {
+    if (face.boundary) {
+      if (value(face.UL[ic_]) < kSoilInside) return face.muL;
+      const FaceState<S> s(face, dim_, iv_, ip_, -1);
+      return mix_->mu(face.UL[ic_], soilViscosity(s.pressure, s.grad, face.ctx));
+    }
+    if (std::min(value(face.UL[ic_]), value(face.UR[ic_])) < kSoilInside)
+      return FaceViscosity{FaceViscosityKind::Harmonic}.average(face.muL, face.muR, face.f.lambda);
     const FaceState<S> s(face, dim_, iv_, ip_, -1);
     const S soil = soilViscosity(s.pressure, s.grad, face.ctx);
-    const S muL = mix_->mu(face.UL[ic_], soil);
-    if (face.boundary) return muL;
-    return FaceViscosity{FaceViscosityKind::Harmonic}.average(muL, mix_->mu(face.UR[ic_], soil),
-                                                              face.f.lambda);
+    return FaceViscosity{FaceViscosityKind::Harmonic}.average(mix_->mu(face.UL[ic_], soil),
+                                                              mix_->mu(face.UR[ic_], soil), face.f.lambda);
   }
   std::vector<std::string> derivedFields() const override { return {"strain_rate", "viscosity"}; }
   void cellDerived(const CellGeom &c, const double *U, const double *Q, double time,
@@ -43,6 +49,7 @@ public:
   }
 
 private:
+  static constexpr double kSoilInside = 0.99;
   // The soil's viscosity at pressure p and velocity gradient gradV (a constant in a Picard iteration).
   template <class S> S soilViscosity(const S &p, const S *gradV, const StepContext &ctx) const {
     if (ctx.nonlinearIteration < 0 || ctx.nonlinearIteration >= rheology_.picardIterations)
