@@ -2,7 +2,7 @@
 // The viscous stress of the momentum equation, mu (grad v + grad v^T), as a generalised Newtonian model:
 // the viscosity of a cell from its state and velocity gradient, and of a face by one of three rules
 // (-flow_face_viscosity): the arithmetic or harmonic mean of its cells' (FaceViscosity), or the model
-// evaluated at the face's own state (FaceState: the interpolated pressure and fraction, and the face
+// evaluated at the face's own state (FaceState: the interpolated pressure and the face
 // velocity gradient whose normal part is the two-point difference the viscous flux uses). The
 // Newtonian mixture, the regularised Drucker-Prager soil and the manufactured solution's mu(x) are the
 // models; an elastic stress (thesis ch. 5) is a term of its own. The Rhie-Chow coefficient reads the cell
@@ -20,16 +20,14 @@ namespace holdfast {
 // A face's state for a model evaluated there: its velocity gradient grad[i*dim + k] = d v_i/d x_k (the
 // interpolated cell gradients with the part along the cells' join replaced by the two-point difference;
 // on a boundary face the cell's gradient with the normal part (v_B - v_P)/d.n, as the viscous flux has
-// it), and the linear face values of the pressure and the heavy fraction (the boundary's on a boundary
-// face; ic < 0: no fraction).
+// it), and the linear face value of the pressure (the boundary's on a boundary face).
 template <class S> struct FaceState {
   S grad[9];
-  S pressure, heavy = 0.0;
-  FaceState(const FlowFace<S> &face, int dim, int iv, int ip, int ic) {
+  S pressure;
+  FaceState(const FlowFace<S> &face, int dim, int iv, int ip) {
     const FaceGeom &f = face.f;
     const double lam = face.boundary ? 1.0 : f.lambda;
     pressure = (1.0 - lam) * face.UL[ip] + lam * face.UR[ip];
-    if (ic >= 0) heavy = (1.0 - lam) * face.UL[ic] + lam * face.UR[ic];
     double e[3], len = face.boundary ? face.normalDistance : f.dist; // the direction of the difference
     for (int k = 0; k < dim; ++k) e[k] = face.boundary ? f.n[k] : f.d[k] / f.dist;
     for (int i = 0; i < dim; ++i) {

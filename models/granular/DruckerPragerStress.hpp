@@ -29,12 +29,12 @@ public:
   template <class S> S faceStateViscosityT(const FlowFace<S> &face) const {
     if (face.boundary) {
       if (value(face.UL[ic_]) < kSoilInside) return face.muL;
-      const FaceState<S> s(face, dim_, iv_, ip_, -1);
+      const FaceState<S> s(face, dim_, iv_, ip_);
       return mix_->mu(face.UL[ic_], soilViscosity(s.pressure, s.grad, face.ctx));
     }
     if (std::min(value(face.UL[ic_]), value(face.UR[ic_])) < kSoilInside)
       return FaceViscosity{FaceViscosityKind::Harmonic}.average(face.muL, face.muR, face.f.lambda);
-    const FaceState<S> s(face, dim_, iv_, ip_, -1);
+    const FaceState<S> s(face, dim_, iv_, ip_);
     const S soil = soilViscosity(s.pressure, s.grad, face.ctx);
     return FaceViscosity{FaceViscosityKind::Harmonic}.average(mix_->mu(face.UL[ic_], soil),
                                                               mix_->mu(face.UR[ic_], soil), face.f.lambda);
