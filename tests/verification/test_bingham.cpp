@@ -3,6 +3,9 @@
 // 0.45 m/s). The Papanastasiou form tends to Bingham's law as m_c grows; the clipping form
 // max(min(tau_y/lambda_dot, mu_max), mu_min) to a plug with Newtonian layers of viscosity mu_min (the
 // stress is tau_y wherever 0 < lambda_dot < tau_y/mu_min, so sheared fluid has |tau| = mu_min lambda_dot).
+// Plane Couette flow with a partly yielded gap (cases/bingham-couette): a lid at U = 2.45 m/s drags the same
+// fluid against a body force G = 10 Pa/m; a layer d = sqrt(2 mu_p U / G) = 0.7 m under the lid is sheared,
+// the fluid below rests.
 // A Drucker-Prager layer on a slope (cases/drucker-prager-slope) rests below its critical angle and slides
 // with a closed-form profile above it. Errors are L2 over the cells, relative to the plug (surface) speed;
 // the measured figures are in docs/bingham.md.
@@ -87,6 +90,43 @@ TEST(Bingham, ClippingConvergesToItsOwnLimitAtFirstOrder) {
   const double e20 = ChannelError(20, clip, Limit::Clipped), e40 = ChannelError(40, clip, Limit::Clipped);
   EXPECT_NEAR(test::Order(e20, e40), 1.0, 0.05);
   EXPECT_LT(e40, 1.6e-2);
+}
+
+namespace {
+
+constexpr double kLid = 2.45, kLayer = 0.7;
+
+// The steady Couette gap on n cells; L2 error of the velocity over the lid speed.
+double CouetteError(int n, const std::string &extra) {
+  const std::string out = "out/test_bingham_couette";
+  test::Scene("-options_file " HOLDFAST_SOURCE_DIR "/cases/bingham-couette/scene.opts -dm_plex_box_faces 2," +
+              std::to_string(n) + " -holdfast_output " + out + " " + extra);
+  const test::Table t = test::LoadTable(out + "/cells.0001.csv", 1);
+  const size_t y = t.column("y"), u = t.column("velocity_x");
+  double e2 = 0;
+  for (const auto &r : t.rows) {
+    const double s = std::max(r[y] - (1 - kLayer), 0.0);
+    e2 += std::pow(r[u] - kG * s * s / (2 * kMu), 2);
+  }
+  const double e = std::sqrt(e2 / t.rows.size()) / kLid;
+  PetscPrintf(PETSC_COMM_WORLD, "couette %3d cells, %s: relative L2 error %.3e\n", n, extra.c_str(), e);
+  return e;
+}
+
+} // namespace
+
+TEST(Bingham, CouetteWithAPartlyYieldedGap) {
+  // Face-state rule: measured 1.07e-3, 2.66e-4, 6.62e-5 on 20, 40, 80 cells (order 2.01); the harmonic
+  // mean 2.72e-3, 1.26e-3, 5.60e-4 (order 1.17 from 40 to 80). Papanastasiou on 80 cells: 3.36e-3, 3.24e-4,
+  // 3.82e-5 for m_c = 10, 1e2, 1e3 s.
+  const double e40 = CouetteError(40, ""), e80 = CouetteError(80, "");
+  EXPECT_GT(test::Order(e40, e80), 1.95);
+  EXPECT_LT(e80, 7.3e-5);
+  const double h40 = CouetteError(40, "-flow_face_viscosity harmonic"),
+               h80 = CouetteError(80, "-flow_face_viscosity harmonic");
+  EXPECT_NEAR(test::Order(h40, h80), 1.17, 0.1);
+  const double m10 = CouetteError(80, "-granular_mc 10"), m100 = CouetteError(80, "-granular_mc 1e2");
+  EXPECT_NEAR(m10 / m100, 10.4, 1.0) << "regularisation error ~ 1/m_c";
 }
 
 namespace {
