@@ -156,8 +156,8 @@ double SlopeError(int n, double betaDegrees, const std::string &extra, double *m
   }
   const double e = std::sqrt(e2 / tab.rows.size()) / std::fabs(surface);
   PetscPrintf(PETSC_COMM_WORLD,
-              "slope %.0f degrees, %3d cells, %s: relative L2 error %.3e, max speed %.3e m/s\n", betaDegrees, n,
-              extra.c_str(), e, *maxSpeed);
+              "slope %.0f degrees, %3d cells, %s: relative L2 error %.3e, max speed %.3e m/s\n", betaDegrees,
+              n, extra.c_str(), e, *maxSpeed);
   return e;
 }
 
