@@ -40,6 +40,9 @@ add_test(NAME dambreak_3d_2ranks COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE
          $<TARGET_FILE:holdfast> ${CMAKE_SOURCE_DIR} ${MPIEXEC_EXECUTABLE} dam-break-3d 0.06 --front 0.057
          WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 
+add_test(NAME restart COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_restart.py $<TARGET_FILE:holdfast>
+         ${CMAKE_SOURCE_DIR} ${MPIEXEC_EXECUTABLE} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+
 holdfast_test(verify_simple verification/test_simple.cpp)
 holdfast_mpi_test(simple_vs_newton verify_simple)
 add_test(NAME partitioners_2ranks COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_partitioners.py

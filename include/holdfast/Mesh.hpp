@@ -18,6 +18,7 @@ struct Mesh {
   std::vector<FaceGeom> faces;                       // faces touching an owned cell or a first-ring ghost
   std::vector<std::vector<int>> cellFaces;           // indices into faces, per cell (level <= 1 only)
   std::vector<int> level;                            // 0 owned, 1 face neighbour of an owned cell, 2 beyond
+  std::vector<PetscInt> originalCell;                // per local cell: its number in the serial mesh
   std::vector<std::string> regions;                  // named regions (boundary and volume), same on all ranks
   double lower[3] = {0, 0, 0}, upper[3] = {0, 0, 0}; // bounding box [m]
   double rotation = 0;      // -holdfast_mesh_rotation, counter-clockwise in the (x, y) plane [rad]

@@ -1,6 +1,7 @@
 #pragma once
 // A run of one scene: mesh, physics, layout, assembly, the time stepper, monitors and output.
 #include "holdfast/Assembler.hpp"
+#include "holdfast/Checkpoint.hpp"
 #include "holdfast/FieldSets.hpp"
 #include "holdfast/Mesh.hpp"
 #include "holdfast/Physics.hpp"
@@ -21,6 +22,9 @@ struct RunOptions {
   double outputInterval = 0; // simulated time between snapshots [s], 0: first and last only
   std::string outputDir = "out/run";
   bool quiet = false;
+  double checkpointInterval = 0;         // simulated time between checkpoints [s], 0: none
+  double checkpointWall = 0;             // wall time between checkpoints [min], 0: none
+  std::string restart;                   // checkpoint to continue from
   bool ida = false;                      // SUNDIALS IDA instead of PETSc TS
   double idaRtol = 1e-4, idaAtol = 1e-4; // atol <= 1e-5 fails the start of the column collapse
 };
@@ -60,8 +64,12 @@ private:
   PetscErrorCode record(PetscInt step, double time, double dt, PetscInt newton, PetscInt krylov,
                         PetscInt rejected, bool stopped, Vec U);
   PetscErrorCode runIda(); // SUNDIALS IDA instead of PETSc TS (SimulationIda.cpp)
+  PetscErrorCode restart();
+  PetscErrorCode reopenSeries(PetscInt step);
+  PetscErrorCode writeCheckpoint(PetscInt step, double time, double now, Vec U);
   static PetscErrorCode Monitor(TS, PetscInt, PetscReal, Vec, void *);
   static PetscErrorCode PostStep(TS);
+  static PetscErrorCode NextStep(TS, Simulation *sim);
   static PetscErrorCode ProjectIntoBounds(SNESLineSearch, Vec, Vec, PetscBool *, void *);
 
   MPI_Comm comm_ = MPI_COMM_NULL;
@@ -80,6 +88,13 @@ private:
   double nextOutput_ = 0, wallStart_ = 0, lastWall_ = 0;
   double operatorStep_ = 0; // StepContext::fixedOperatorStep of the TS callbacks (0: the step)
   PetscInt lastNewton_ = 0, lastKrylov_ = 0, rejected_ = 0;
+  Checkpoint checkpoint_;
+  std::vector<std::string> checkpoints_; // written by this run, oldest first (the last two are kept)
+  std::string lastCheckpoint_;
+  double nextCheckpoint_ = 0, lastCheckpointWall_ = 0;
+  PetscInt restartStep_ = -1; // the step a restart continues from (its row is in series.csv already)
+  double restartWall_ = 0;    // wall time of the runs before the restart [s]
+  int stopSignal_ = 0;        // SIGTERM or SIGINT received: checkpoint and stop
 };
 
 } // namespace holdfast

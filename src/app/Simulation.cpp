@@ -5,10 +5,20 @@
 #include "holdfast/SolverDefaults.hpp"
 #include "models/Registry.hpp"
 #include <cmath>
+#include <csignal>
+#include <fstream>
 #include <string>
 #include <sys/stat.h>
 
 namespace holdfast {
+
+namespace {
+volatile std::sig_atomic_t gStopSignal = 0;
+extern "C" void OnStopSignal(int signo) {
+  gStopSignal = signo;
+  std::signal(signo, SIG_DFL); // a second signal ends the run at once
+}
+} // namespace
 
 Simulation::~Simulation() {
   if (csv_) fclose(csv_);
@@ -24,6 +34,7 @@ PetscErrorCode Simulation::setUp(MPI_Comm comm) {
   PetscBool quiet = PETSC_FALSE;
   const char *integrators[] = {"ts", "ida"};
   PetscInt integrator = 0;
+  char restartFile[PETSC_MAX_PATH_LEN] = "";
   PetscOptionsBegin(comm, NULL, "Run control", "holdfast");
   PetscCall(PetscOptionsReal("-holdfast_time_end", "End time [s]", NULL, opt_.timeEnd, &opt_.timeEnd, NULL));
   PetscCall(
@@ -49,8 +60,28 @@ PetscErrorCode Simulation::setUp(MPI_Comm comm) {
                              opt_.idaRtol, &opt_.idaRtol, NULL));
   PetscCall(PetscOptionsReal("-ida_atol", "IDA absolute tolerance of the local error test [state units]",
                              NULL, opt_.idaAtol, &opt_.idaAtol, NULL));
+  PetscCall(PetscOptionsReal(
+      "-holdfast_checkpoint_interval",
+      "Simulated time between checkpoints (output/checkpoint.NNNNNN.h5, the last two kept), 0 "
+      "for none [s]",
+      NULL, opt_.checkpointInterval, &opt_.checkpointInterval, NULL));
+  PetscCall(PetscOptionsReal("-holdfast_checkpoint_wall", "Wall time between checkpoints, 0 for none [min]",
+                             NULL, opt_.checkpointWall, &opt_.checkpointWall, NULL));
+  PetscCall(
+      PetscOptionsString("-holdfast_restart",
+                         "Continue from this checkpoint, on any number of ranks, appending to the output "
+                         "directory's series (the scene's options must be the same)",
+                         NULL, restartFile, restartFile, sizeof restartFile, NULL));
   PetscOptionsEnd();
+  opt_.restart = restartFile;
+  PetscCheck(std::isfinite(opt_.checkpointInterval) && opt_.checkpointInterval >= 0 &&
+                 std::isfinite(opt_.checkpointWall) && opt_.checkpointWall >= 0,
+             comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-holdfast_checkpoint_interval [s] and -holdfast_checkpoint_wall [min] must be finite and not "
+             "negative");
   opt_.ida = integrator == 1;
+  PetscCheck(!opt_.ida || (opt_.restart.empty() && opt_.checkpointInterval == 0 && opt_.checkpointWall == 0),
+             comm, PETSC_ERR_SUP, "Checkpoints and restarts are for the TS integrators; IDA has none yet");
   PetscCheck(opt_.idaRtol > 0 && opt_.idaAtol > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-ida_rtol and -ida_atol must be positive");
   opt_.outputDir = dir;
@@ -81,6 +112,98 @@ PetscErrorCode Simulation::setUp(MPI_Comm comm) {
   assembler_->setGlobalValues(u, G.data());
   PetscCall(VecRestoreArray(U_, &u));
   PetscCall(setUpSolver());
+  PetscCall(
+      checkpoint_.setUp(mesh_, *assembler_, U_, physics_->layout().components, physics_->layout().globals));
+  if (!opt_.restart.empty()) PetscCall(restart());
+  return 0;
+}
+
+// The state, time, step and output clocks of the checkpoint. BDF2 (-ts_type bdf) starts again at first order:
+// its previous level is not in the checkpoint.
+PetscErrorCode Simulation::restart() {
+  RunClock clock;
+  std::vector<double> G;
+  PetscCall(checkpoint_.read(opt_.restart, U_, &G, &clock));
+  if (!G.empty()) {
+    PetscScalar *u;
+    PetscCall(VecGetArray(U_, &u));
+    assembler_->setGlobalValues(u, G.data());
+    PetscCall(VecRestoreArray(U_, &u));
+  }
+  PetscCheck(clock.time < opt_.timeEnd, comm_, PETSC_ERR_ARG_OUTOFRANGE,
+             "The checkpoint %s is at t = %g s, not before -holdfast_time_end %g s", opt_.restart.c_str(),
+             clock.time, opt_.timeEnd);
+  PetscCall(TSSetTime(ts_, clock.time));
+  PetscCall(TSSetStepNumber(ts_, clock.step));
+  PetscCall(TSSetTimeStep(ts_, std::min(clock.nextStep, opt_.timeEnd - clock.time)));
+  snapshots_ = clock.snapshots;
+  snapshot_ = (int)snapshots_.size();
+  nextOutput_ = clock.nextOutput;
+  nextCheckpoint_ = clock.time + opt_.checkpointInterval;
+  restartStep_ = clock.step;
+  restartWall_ = clock.wall;
+  PetscCall(PetscPrintf(comm_, "holdfast: continuing from %s at t = %g s, step %d\n", opt_.restart.c_str(),
+                        clock.time, (int)clock.step));
+  return 0;
+}
+
+// series.csv up to and with the restart step's row (a run killed after its checkpoint wrote more), opened to
+// append.
+PetscErrorCode Simulation::reopenSeries(PetscInt step) {
+  PetscMPIInt rank;
+  PetscCallMPI(MPI_Comm_rank(comm_, &rank));
+  const std::string path = opt_.outputDir + "/series.csv";
+  int ok = 1;
+  if (!rank) {
+    std::ifstream in(path);
+    std::string line, kept;
+    ok = (bool)std::getline(in, line);
+    if (ok) kept = line + "\n";
+    while (ok && std::getline(in, line)) {
+      if (line.empty() || line.find(',') == std::string::npos) break; // a row cut short by a kill
+      if (std::stol(line.substr(0, line.find(','))) > step) break;
+      kept += line + "\n";
+    }
+    in.close();
+    if (ok && (csv_ = fopen(path.c_str(), "w"))) {
+      fputs(kept.c_str(), csv_);
+      fflush(csv_);
+    } else
+      ok = 0;
+  }
+  PetscCallMPI(MPI_Bcast(&ok, 1, MPI_INT, 0, comm_));
+  PetscCheck(ok, comm_, PETSC_ERR_FILE_OPEN,
+             "-holdfast_restart: cannot continue %s (the run's series, in -holdfast_output)", path.c_str());
+  return 0;
+}
+
+// output/checkpoint.<step>.h5; the one before the previous is removed.
+PetscErrorCode Simulation::writeCheckpoint(PetscInt step, double time, double now, Vec U) {
+  char name[64];
+  std::snprintf(name, sizeof name, "/checkpoint.%06d.h5", (int)step);
+  RunClock clock;
+  clock.time = time;
+  clock.step = step;
+  PetscReal next;
+  PetscCall(TSGetTimeStep(ts_, &next));
+  clock.nextStep = next;
+  clock.nextOutput = nextOutput_;
+  clock.wall = now - wallStart_;
+  clock.snapshots = snapshots_;
+  std::vector<double> G;
+  PetscCall(assembler_->globalValues(U, &G));
+  lastCheckpoint_ = opt_.outputDir + name;
+  PetscCall(checkpoint_.write(lastCheckpoint_, U, G, clock));
+  checkpoints_.push_back(lastCheckpoint_);
+  PetscMPIInt rank;
+  PetscCallMPI(MPI_Comm_rank(comm_, &rank));
+  if (checkpoints_.size() > 2) {
+    if (!rank) std::remove(checkpoints_.front().c_str());
+    checkpoints_.erase(checkpoints_.begin());
+  }
+  lastCheckpointWall_ = now;
+  while (opt_.checkpointInterval > 0 && nextCheckpoint_ <= time + 1e-12 * opt_.timeEnd)
+    nextCheckpoint_ += opt_.checkpointInterval;
   return 0;
 }
 
@@ -327,9 +450,24 @@ PetscErrorCode Simulation::errors(double time, std::vector<double> *err) {
   return 0;
 }
 
+// The next step, then a stop asked for by SIGTERM or SIGINT: the step just taken is the last, and the
+// checkpoint written after it holds the next step as an uninterrupted run would take it.
 PetscErrorCode Simulation::PostStep(TS ts) {
   Simulation *sim;
   PetscCall(TSGetApplicationContext(ts, &sim));
+  PetscCall(NextStep(ts, sim));
+  int signo = (int)gStopSignal;
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &signo, 1, MPI_INT, MPI_MAX, sim->comm_));
+  TSConvergedReason reason;
+  PetscCall(TSGetConvergedReason(ts, &reason));
+  if (signo && reason == TS_CONVERGED_ITERATING) {
+    sim->stopSignal_ = signo;
+    PetscCall(TSSetConvergedReason(ts, TS_CONVERGED_USER));
+  }
+  return 0;
+}
+
+PetscErrorCode Simulation::NextStep(TS ts, Simulation *sim) {
   PetscReal t, tPrev;
   PetscCall(TSGetTime(ts, &t));
   PetscCall(TSGetPrevTime(ts, &tPrev));
@@ -404,10 +542,21 @@ PetscErrorCode Simulation::record(PetscInt step, double time, double dt, PetscIn
   PetscCall(PetscTime(&now));
   PetscMPIInt rank;
   PetscCallMPI(MPI_Comm_rank(comm_, &rank));
+  if (step == restartStep_) { // the checkpoint's own row is in series.csv
+    wallStart_ = now - restartWall_;
+    lastWall_ = now;
+    lastNewton_ = newton;
+    lastKrylov_ = krylov;
+    rejected_ = rejected;
+    lastCheckpointWall_ = now;
+    return reopenSeries(step);
+  }
   const PetscInt dNewton = newton - lastNewton_, dKrylov = krylov - lastKrylov_;
   lastNewton_ = newton;
   lastKrylov_ = krylov;
   if (step == 0) {
+    lastCheckpointWall_ = now;
+    nextCheckpoint_ = opt_.checkpointInterval;
     wallStart_ = now;
     const std::string path = opt_.outputDir + "/series.csv";
     int opened = 1;
@@ -441,12 +590,19 @@ PetscErrorCode Simulation::record(PetscInt step, double time, double dt, PetscIn
   }
   rejected_ = rejected;
   lastWall_ = now;
-  const bool last = time >= opt_.timeEnd * (1 - 1e-12) || stopped;
+  // A stop by signal writes a checkpoint, no snapshot: the restart's snapshots follow the uninterrupted
+  // run's.
+  const bool last = (time >= opt_.timeEnd * (1 - 1e-12) || stopped) && !stopSignal_;
   if (step == 0 || (opt_.outputInterval > 0 && time >= nextOutput_ - 1e-12 * opt_.timeEnd) || last) {
     PetscCall(writeSnapshot(U, time));
     while (opt_.outputInterval > 0 && nextOutput_ <= time + 1e-12 * opt_.timeEnd)
       nextOutput_ += opt_.outputInterval;
   }
+  const bool due =
+      step > 0 && ((opt_.checkpointInterval > 0 && time >= nextCheckpoint_ - 1e-12 * opt_.timeEnd) ||
+                   (opt_.checkpointWall > 0 && now - lastCheckpointWall_ >= 60 * opt_.checkpointWall) ||
+                   (last && (opt_.checkpointInterval > 0 || opt_.checkpointWall > 0)));
+  if (stopSignal_ || due) PetscCall(writeCheckpoint(step, time, now, U));
   return 0;
 }
 
@@ -475,7 +631,16 @@ PetscErrorCode Simulation::run() {
   }
   PetscCallMPI(MPI_Barrier(comm_));
   if (opt_.ida) return runIda();
+  std::signal(SIGTERM, OnStopSignal); // after PetscInitialize, whose handler would end the run at once
+  std::signal(SIGINT, OnStopSignal);
   PetscCall(TSSolve(ts_, U_));
+  std::signal(SIGTERM, SIG_DFL);
+  std::signal(SIGINT, SIG_DFL);
+  PetscCheck(
+      !stopSignal_, comm_, PETSC_ERR_USER,
+      "Stopped by signal %d. Continue with the same options and -holdfast_restart %s (output written so far "
+      "is kept in %s)",
+      stopSignal_, lastCheckpoint_.c_str(), opt_.outputDir.c_str());
   TSConvergedReason reason;
   PetscCall(TSGetConvergedReason(ts_, &reason));
   SNESConvergedReason snesReason = SNES_CONVERGED_ITERATING;

@@ -165,6 +165,25 @@ PetscErrorCode RegionNames(DM dm, bool fromFile, int dim, std::vector<std::strin
   return 0;
 }
 
+// The number of each point of dm in the serial mesh it was distributed from by the point SF migration
+// (NULL: dm is the serial mesh). Cells come first in both charts, so a cell's number is its serial index.
+PetscErrorCode OriginalPointNumbers(DM dm, PetscSF migration, std::vector<PetscInt> *original) {
+  PetscInt pStart, pEnd;
+  PetscCall(DMPlexGetChart(dm, &pStart, &pEnd));
+  original->resize(pEnd - pStart);
+  if (!migration) {
+    for (PetscInt p = pStart; p < pEnd; ++p) (*original)[p - pStart] = p;
+    return 0;
+  }
+  PetscInt nleaves;
+  const PetscInt *ilocal;
+  const PetscSFNode *iremote;
+  PetscCall(PetscSFGetGraph(migration, NULL, &nleaves, &ilocal, &iremote));
+  std::fill(original->begin(), original->end(), -1);
+  for (PetscInt i = 0; i < nleaves; ++i) (*original)[(ilocal ? ilocal[i] : i) - pStart] = iremote[i].index;
+  return 0;
+}
+
 PetscErrorCode BoxRegion(const double *xf, const double *lo, const double *hi, int dim, int *region) {
   const double tol = 1e-9;
   *region = -1;
@@ -198,7 +217,9 @@ PetscErrorCode CreateMesh(MPI_Comm comm, Mesh *mesh) {
                         "the cell graph",
                         NULL, partitioners, 2, partitioners[partitioner], &partitioner, NULL));
   PetscOptionsEnd();
-  if (partitioner == 1) PetscCall(PetscOptionsSetValue(NULL, "-dm_distribute", "0")); // distributed below
+  // Distributed below, keeping the migration SF: it numbers each cell as in the serial mesh, whatever the
+  // partition, which a checkpoint needs to be read on another number of ranks.
+  PetscCall(PetscOptionsSetValue(NULL, "-dm_distribute", "0"));
   if (!fromFile) { // PETSc takes a box of zero cells and fails far from the cause
     PetscInt faces[3] = {1, 1, 1}, nf = 3;
     PetscReal lower[3] = {0, 0, 0}, upper[3] = {1, 1, 1};
@@ -227,10 +248,31 @@ PetscErrorCode CreateMesh(MPI_Comm comm, Mesh *mesh) {
   PetscCall(DMSetType(dm, DMPLEX));
   PetscCall(DMSetBasicAdjacency(dm, PETSC_TRUE, PETSC_FALSE)); // finite-volume (face) adjacency
   PetscCall(DMSetFromOptions(dm));
-  if (partitioner == 1) {
-    PetscCall(DistributeWithMetis(&dm));
-    mesh->dm = dm;
+  PetscInt serialCells;
+  {
+    PetscInt cStart, cEnd;
+    PetscCall(DMPlexGetHeightStratum(dm, 0, &cStart, &cEnd));
+    const PetscInt here = cEnd - cStart; // all on the first rank
+    PetscCallMPI(MPI_Allreduce(&here, &serialCells, 1, MPIU_INT, MPI_MAX, comm));
   }
+  PetscSF migration = NULL;
+  if (partitioner == 1) {
+    PetscCall(DistributeWithMetis(&dm, &migration));
+  } else {
+    PetscPartitioner part;
+    PetscCall(DMPlexGetPartitioner(dm, &part));
+    PetscCall(PetscPartitionerSetFromOptions(part));
+    DM dist = NULL;
+    PetscCall(DMPlexDistribute(dm, 0, &migration, &dist));
+    if (dist) {
+      PetscCall(DMDestroy(&dm));
+      dm = dist;
+    }
+  }
+  mesh->dm = dm;
+  std::vector<PetscInt> original; // per point of dm: its number in the serial mesh
+  PetscCall(OriginalPointNumbers(dm, migration, &original));
+  PetscCall(PetscSFDestroy(&migration));
   PetscCall(DMSetBasicAdjacency(dm, PETSC_TRUE, PETSC_FALSE));
   PetscMPIInt size;
   PetscCallMPI(MPI_Comm_size(comm, &size));
@@ -239,11 +281,19 @@ PetscErrorCode CreateMesh(MPI_Comm comm, Mesh *mesh) {
     PetscCall(DMPlexGetOverlap(dm, &overlap));
     if (overlap < 2) {
       DM odm;
-      PetscCall(DMPlexDistributeOverlap(dm, 2 - overlap, NULL, &odm));
+      PetscSF sfOverlap;
+      PetscCall(DMPlexDistributeOverlap(dm, 2 - overlap, &sfOverlap, &odm));
       if (odm) {
+        PetscInt pStart, pEnd;
+        PetscCall(DMPlexGetChart(odm, &pStart, &pEnd));
+        std::vector<PetscInt> moved(pEnd - pStart, -1);
+        PetscCall(PetscSFBcastBegin(sfOverlap, MPIU_INT, original.data(), moved.data(), MPI_REPLACE));
+        PetscCall(PetscSFBcastEnd(sfOverlap, MPIU_INT, original.data(), moved.data(), MPI_REPLACE));
+        original.swap(moved);
         PetscCall(DMDestroy(&dm));
         dm = mesh->dm = odm;
       }
+      PetscCall(PetscSFDestroy(&sfOverlap));
     }
   }
   PetscCall(DMSetBasicAdjacency(dm, PETSC_TRUE, PETSC_FALSE));
@@ -314,6 +364,11 @@ PetscErrorCode CreateMesh(MPI_Comm comm, Mesh *mesh) {
       if (mesh->level[supp[1]] == 0 && mesh->level[supp[0]] == 2) mesh->level[supp[0]] = 1;
     }
   }
+
+  mesh->originalCell.assign(original.begin(), original.begin() + nCells);
+  for (PetscInt c = 0; c < nCells; ++c)
+    PetscCheck(mesh->originalCell[c] >= 0 && mesh->originalCell[c] < serialCells, PETSC_COMM_SELF,
+               PETSC_ERR_PLIB, "Cell %" PetscInt_FMT " has no number in the serial mesh", c);
 
   // Cell geometry.
   mesh->cells.resize(nCells);

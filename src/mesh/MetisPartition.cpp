@@ -8,8 +8,9 @@
 
 namespace holdfast {
 
-PetscErrorCode DistributeWithMetis(DM *dm) {
+PetscErrorCode DistributeWithMetis(DM *dm, PetscSF *migration) {
   MPI_Comm comm = PetscObjectComm((PetscObject)*dm);
+  *migration = NULL;
   PetscMPIInt size;
   PetscCallMPI(MPI_Comm_size(comm, &size));
   if (size == 1) return 0;
@@ -50,7 +51,7 @@ PetscErrorCode DistributeWithMetis(DM *dm) {
   PetscCall(PetscPartitionerSetType(part, PETSCPARTITIONERSHELL));
   PetscCall(PetscPartitionerShellSetPartition(part, size, sizes.data(), points.data()));
   DM dist = NULL;
-  PetscCall(DMPlexDistribute(*dm, 0, NULL, &dist));
+  PetscCall(DMPlexDistribute(*dm, 0, migration, &dist));
   if (dist) {
     PetscCall(DMDestroy(dm));
     *dm = dist;
