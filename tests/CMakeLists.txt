@@ -43,6 +43,9 @@ add_test(NAME dambreak_3d_2ranks COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE
 add_test(NAME restart COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_restart.py $<TARGET_FILE:holdfast>
          ${CMAKE_SOURCE_DIR} ${MPIEXEC_EXECUTABLE} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 
+add_test(NAME fuzz_options COMMAND ${CMAKE_SOURCE_DIR}/scripts/fuzz_options --cases 40 --seed 7 --limit 120
+         --exe $<TARGET_FILE:holdfast> --out ${CMAKE_BINARY_DIR}/out/test_fuzz WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+
 holdfast_test(verify_simple verification/test_simple.cpp)
 holdfast_mpi_test(simple_vs_newton verify_simple)
 add_test(NAME partitioners_2ranks COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_partitioners.py

@@ -76,7 +76,7 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
   PetscBool hasBoxes = PETSC_FALSE, levelSetByUser = PETSC_FALSE, hydro = PETSC_TRUE;
   const char *mmsNames[] = {"none", "steady", "unsteady"};
   constexpr int kMaxBoxes = 8;
-  double boxes[kMaxBoxes * 6];
+  double boxes[kMaxBoxes * 6] = {0};
   PetscInt nbox = kMaxBoxes * 2 * dim, nvel = dim, interpolation = (PetscInt)mix.interpolation.kind,
            faceViscosity = (PetscInt)(granular ? FaceViscosityKind::Harmonic : FaceViscosityKind::Arithmetic);
   double dxRef = 0;
