@@ -29,22 +29,34 @@ double Exact(double y, Limit limit) {
   return kG / (2 * kMu) * ((kH * kH - yp * yp) - 2 * y0 * (kH - yp));
 }
 
-// The steady channel on n cells across, with `extra` options; L2 error of the velocity over the limit's
-// plug speed.
-double ChannelError(int n, const std::string &extra, Limit limit = Limit::Bingham) {
-  const std::string out = "out/test_bingham";
-  test::Scene("-options_file " HOLDFAST_SOURCE_DIR "/cases/bingham-channel/scene.opts -dm_plex_box_faces 2," +
+// The steady profile of cases/<scene> on n cells across, with `extra` options: L2 error of the velocity
+// against exact(y) over `scale`; *crossFlow the largest |v_y|.
+template <class Profile>
+double ProfileError(const std::string &scene, int n, const std::string &extra, Profile exact, double scale,
+                    double *crossFlow) {
+  const std::string out = "out/test_" + scene;
+  test::Scene("-options_file " HOLDFAST_SOURCE_DIR "/cases/" + scene + "/scene.opts -dm_plex_box_faces 2," +
               std::to_string(n) + " -holdfast_output " + out + " " + extra);
   const test::Table t = test::LoadTable(out + "/cells.0001.csv", 1);
   const size_t y = t.column("y"), u = t.column("velocity_x"), v = t.column("velocity_y");
-  double e2 = 0, vmax = 0;
+  double e2 = 0;
+  *crossFlow = 0;
   for (const auto &r : t.rows) {
-    e2 += std::pow(r[u] - Exact(r[y], limit), 2);
-    vmax = std::max(vmax, std::fabs(r[v]));
+    e2 += std::pow(r[u] - exact(r[y]), 2);
+    *crossFlow = std::max(*crossFlow, std::fabs(r[v]));
   }
+  const double e = std::sqrt(e2 / t.rows.size()) / scale;
+  PetscPrintf(PETSC_COMM_WORLD, "%s %3d cells, %s: relative L2 error %.3e\n", scene.c_str(), n, extra.c_str(),
+              e);
+  return e;
+}
+
+// The channel: error over the limit's plug speed.
+double ChannelError(int n, const std::string &extra, Limit limit = Limit::Bingham) {
+  double vmax;
+  const double e = ProfileError(
+      "bingham-channel", n, extra, [limit](double y) { return Exact(y, limit); }, Exact(kH, limit), &vmax);
   EXPECT_LT(vmax, 1e-10 * kPlug) << "fully developed: no cross flow";
-  const double e = std::sqrt(e2 / t.rows.size()) / Exact(kH, limit);
-  PetscPrintf(PETSC_COMM_WORLD, "channel %3d cells, %s: relative L2 error %.3e\n", n, extra.c_str(), e);
   return e;
 }
 
@@ -96,20 +108,15 @@ namespace {
 
 constexpr double kLid = 2.45, kLayer = 0.7;
 
-// The steady Couette gap on n cells; L2 error of the velocity over the lid speed.
+// The steady Couette gap on n cells: error over the lid speed.
 double CouetteError(int n, const std::string &extra) {
-  const std::string out = "out/test_bingham_couette";
-  test::Scene("-options_file " HOLDFAST_SOURCE_DIR "/cases/bingham-couette/scene.opts -dm_plex_box_faces 2," +
-              std::to_string(n) + " -holdfast_output " + out + " " + extra);
-  const test::Table t = test::LoadTable(out + "/cells.0001.csv", 1);
-  const size_t y = t.column("y"), u = t.column("velocity_x");
-  double e2 = 0;
-  for (const auto &r : t.rows) {
-    const double s = std::max(r[y] - (1 - kLayer), 0.0);
-    e2 += std::pow(r[u] - kG * s * s / (2 * kMu), 2);
-  }
-  const double e = std::sqrt(e2 / t.rows.size()) / kLid;
-  PetscPrintf(PETSC_COMM_WORLD, "couette %3d cells, %s: relative L2 error %.3e\n", n, extra.c_str(), e);
+  double vmax;
+  const auto exact = [](double y) {
+    const double s = std::max(y - (1 - kLayer), 0.0);
+    return kG * s * s / (2 * kMu);
+  };
+  const double e = ProfileError("bingham-couette", n, extra, exact, kLid, &vmax);
+  EXPECT_LT(vmax, 1e-10 * kLid) << "fully developed: no cross flow";
   return e;
 }
 
