@@ -370,14 +370,29 @@ PetscErrorCode CreateMesh(MPI_Comm comm, Mesh *mesh) {
     PetscCheck(mesh->originalCell[c] >= 0 && mesh->originalCell[c] < serialCells, PETSC_COMM_SELF,
                PETSC_ERR_PLIB, "Cell %" PetscInt_FMT " has no number in the serial mesh", c);
 
-  // Cell geometry.
+  // Cell geometry. An inverted or degenerate cell (a Gmsh file with a flipped element) has no positive
+  // volume; the finite-volume fluxes would divide by it.
   mesh->cells.resize(nCells);
+  int degenerate = 0;
+  double degenerateAt[3] = {0, 0, 0}, degenerateVolume = 0;
   for (PetscInt c = 0; c < nCells; ++c) {
     PetscReal vol, x[3] = {0, 0, 0};
     PetscCall(DMPlexComputeCellGeometryFVM(dm, c, &vol, x, NULL));
     for (int k = 0; k < dim; ++k) mesh->cells[c].x[k] = x[k];
     mesh->cells[c].volume = vol;
+    if (!(vol > 0 && std::isfinite(vol)) && !degenerate) {
+      degenerate = 1;
+      degenerateVolume = vol;
+      for (int k = 0; k < 3; ++k) degenerateAt[k] = x[k];
+    }
   }
+  int anyDegenerate;
+  PetscCallMPI(MPI_Allreduce(&degenerate, &anyDegenerate, 1, MPI_INT, MPI_MAX, comm));
+  PetscCheck(
+      !anyDegenerate, comm, PETSC_ERR_ARG_WRONG,
+      "The mesh has an inverted or degenerate cell (on some rank; here with volume %g at (%g, %g, %g)): "
+      "every cell needs a positive volume",
+      degenerateVolume, degenerateAt[0], degenerateAt[1], degenerateAt[2]);
 
   PetscCall(RegionNames(dm, fromFile, (int)dim, &mesh->regions));
   std::vector<DMLabel> labels;
@@ -462,10 +477,19 @@ PetscErrorCode CreateMesh(MPI_Comm comm, Mesh *mesh) {
       "A boundary face (on some rank; here at (%g, %g, %g)) belongs to no named boundary region; give every "
       "boundary a Gmsh physical name",
       unnamedAt[0], unnamedAt[1], unnamedAt[2]);
+  // A tangled or inverted cell (vertices moved across a face) has its centre outside one of its faces.
+  int tangled = 0;
+  double tangledAt[3] = {0, 0, 0};
   for (PetscInt c = 0; c < nCells; ++c) {
     CellGeom &cg = mesh->cells[c];
     for (int id : mesh->cellFaces[c]) {
       const FaceGeom &g = mesh->faces[id];
+      double side = 0; // (x_f - x_c).n_out
+      for (int k = 0; k < dim; ++k) side += (g.x[k] - cg.x[k]) * g.n[k] * (g.left == c ? 1 : -1);
+      if (!(side > 0) && !tangled) {
+        tangled = 1;
+        std::copy(cg.x, cg.x + 3, tangledAt);
+      }
       double dk = 0;
       for (int k = 0; k < dim; ++k) dk += (g.x[k] - cg.x[k]) * (g.x[k] - cg.x[k]);
       const double dist = g.right >= 0 ? g.dist : std::sqrt(dk);
@@ -473,6 +497,14 @@ PetscErrorCode CreateMesh(MPI_Comm comm, Mesh *mesh) {
       cg.sumAreaOverDist += g.area / (g.right >= 0 ? dist : 2 * dist);
     }
   }
+  int anyTangled;
+  PetscCallMPI(MPI_Allreduce(&tangled, &anyTangled, 1, MPI_INT, MPI_MAX, comm));
+  PetscCheck(
+      !anyTangled, comm, PETSC_ERR_ARG_WRONG,
+      "The mesh has an inverted or tangled cell (on some rank; here the cell at (%g, %g, %g), whose centre "
+      "lies outside one of its faces)%s",
+      tangledAt[0], tangledAt[1], tangledAt[2],
+      fromFile ? "" : ": -holdfast_mesh_distortion may be too large for this mesh");
   PetscCall(FindGlobalHost(dm, &mesh->globalHost));
   return 0;
 }

@@ -38,6 +38,7 @@ bad = [
     ("water fraction out of range", ["-holdfast_physics", "free-surface", "-bc_top_water", "2"], r"must lie in \[0, 1\]"),
     ("non-positive time step", ["-holdfast_dt", "0"], r"-holdfast_dt must be positive"),
     ("unknown driver", ["-holdfast_driver", "piso"], r"piso.*monolithic.*simple"),
+    ("tangled mesh", ["-holdfast_mesh_distortion", "3"], r"inverted or tangled cell"),
     ("negative outlet column density", ["-bc_top_type", "outlet", "-bc_top_pressure_density", "-1"],
      r"bc_top_pressure_density must not be negative"),
     ("outlet origin with a missing coordinate", ["-bc_top_type", "outlet", "-bc_top_pressure_origin", "1"],
@@ -118,6 +119,21 @@ check("failed solve: rejected steps, clear message, output kept, no NaN",
       code != 0 and "Time stepping failed" in text and series.count("\n") >= 2 and "nan" not in series.lower()
       and len(snaps) >= 2 and all("nan" not in open(os.path.join(work, "failing", f)).read().lower() for f in snaps),
       text)
+
+# No leak: PETSc's -malloc_dump lists every block not freed at the end, here through checkpoints, a
+# restart and the granular scene's displacement.
+leaks = r"\[ ?\d+\] ?\d+ bytes"
+code, text = run("-holdfast_physics free-surface -dm_plex_box_faces 12,8 -ic_water_box 0,0.4,0,0.6 -holdfast_steps_max 4 "
+                 "-holdfast_checkpoint_interval 1e-9 -holdfast_quiet -malloc_debug -malloc_dump".split(), "leaks")
+first = sorted(f for f in os.listdir(os.path.join(work, "leaks")) if f.startswith("checkpoint."))[0] if code == 0 else ""
+code2, text2 = run(["-holdfast_physics", "free-surface", "-dm_plex_box_faces", "12,8", "-holdfast_steps_max", "6",
+                    "-holdfast_quiet", "-holdfast_restart", os.path.join(work, "leaks", first), "-malloc_debug",
+                    "-malloc_dump"], "leaks")
+code3, text3 = run(["-options_file", os.path.join(os.path.dirname(__file__), "..", "..", "cases", "granular-collapse",
+                                                  "scene.opts"), "-dm_plex_box_faces", "15,5", "-holdfast_steps_max", "2",
+                    "-holdfast_quiet", "-malloc_debug", "-malloc_dump"], "leaks_granular")
+check("-malloc_dump finds no unfreed memory (checkpoints, restart, granular)",
+      code == code2 == code3 == 0 and not re.search(leaks, text + text2 + text3), text + text2 + text3)
 
 print(f"{passed} passed, {failed} failed")
 sys.exit(1 if failed else 0)
