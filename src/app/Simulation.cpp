@@ -6,6 +6,7 @@
 #include "models/Registry.hpp"
 #include <cmath>
 #include <csignal>
+#include <cstdlib>
 #include <fstream>
 #include <string>
 #include <sys/stat.h>
@@ -161,7 +162,9 @@ PetscErrorCode Simulation::reopenSeries(PetscInt step) {
     if (ok) kept = line + "\n";
     while (ok && std::getline(in, line)) {
       if (line.empty() || line.find(',') == std::string::npos) break; // a row cut short by a kill
-      if (std::stol(line.substr(0, line.find(','))) > step) break;
+      char *end = nullptr;
+      const long rowStep = std::strtol(line.c_str(), &end, 10);
+      if (end == line.c_str() || *end != ',' || rowStep > step) break;
       kept += line + "\n";
     }
     in.close();

@@ -366,6 +366,18 @@ PetscErrorCode CreateMesh(MPI_Comm comm, Mesh *mesh) {
   }
 
   mesh->originalCell.assign(original.begin(), original.begin() + nCells);
+  {
+    // Each serial cell owned once: a checkpoint scatters by these numbers.
+    double sums[2] = {0, 0}, total[2];
+    for (PetscInt c = 0; c < nCells; ++c)
+      if (mesh->level[c] == 0) {
+        sums[0] += 1;
+        sums[1] += (double)mesh->originalCell[c];
+      }
+    PetscCallMPI(MPI_Allreduce(sums, total, 2, MPI_DOUBLE, MPI_SUM, comm));
+    PetscCheck(total[0] == serialCells && total[1] == 0.5 * serialCells * (serialCells - 1.0), comm,
+               PETSC_ERR_PLIB, "The owned cells do not number the serial mesh's cells once each");
+  }
   for (PetscInt c = 0; c < nCells; ++c)
     PetscCheck(mesh->originalCell[c] >= 0 && mesh->originalCell[c] < serialCells, PETSC_COMM_SELF,
                PETSC_ERR_PLIB, "Cell %" PetscInt_FMT " has no number in the serial mesh", c);
