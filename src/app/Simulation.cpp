@@ -158,6 +158,7 @@ PetscErrorCode Simulation::reopenSeries(PetscInt step) {
   if (!rank) {
     std::ifstream in(path);
     std::string line, kept;
+    long last = -1;
     ok = (bool)std::getline(in, line);
     if (ok) kept = line + "\n";
     while (ok && std::getline(in, line)) {
@@ -166,15 +167,22 @@ PetscErrorCode Simulation::reopenSeries(PetscInt step) {
       const long rowStep = std::strtol(line.c_str(), &end, 10);
       if (end == line.c_str() || *end != ',' || rowStep > step) break;
       kept += line + "\n";
+      last = rowStep;
     }
     in.close();
-    if (ok && (csv_ = fopen(path.c_str(), "w"))) {
+    ok = ok ? (last == step ? 1 : -1) : 0; // -1: the series is of another run
+    if (ok == 1 && (csv_ = fopen(path.c_str(), "w"))) {
       fputs(kept.c_str(), csv_);
       fflush(csv_);
-    } else
+    } else if (ok == 1)
       ok = 0;
   }
   PetscCallMPI(MPI_Bcast(&ok, 1, MPI_INT, 0, comm_));
+  PetscCheck(
+      ok >= 0, comm_, PETSC_ERR_ARG_INCOMP,
+      "-holdfast_restart: %s has no row of the checkpoint's step %d, so the checkpoint is not of the run "
+      "that wrote it; restart into that run's -holdfast_output",
+      path.c_str(), (int)step);
   PetscCheck(ok, comm_, PETSC_ERR_FILE_OPEN,
              "-holdfast_restart: cannot continue %s (the run's series, in -holdfast_output)", path.c_str());
   return 0;

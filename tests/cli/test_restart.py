@@ -152,6 +152,9 @@ check("missing checkpoint", rc != 0 and "cannot read the checkpoint" in log, log
 rc, log = run("dam-break", "bad", extra=["-holdfast_restart", last_checkpoint("dam-break-killed"),
                                          "-dm_plex_box_faces", "20,12"])
 check("checkpoint of another mesh", rc != 0 and "restart with the options of the run" in log, log)
+run("dam-break", "short", extra=["-holdfast_steps_max", "1"])
+rc, log = run("dam-break", "short", extra=["-holdfast_restart", last_checkpoint("dam-break-killed")])
+check("checkpoint restarted into another run's directory", rc != 0 and "is not of the run" in log, log)
 
 print(f"{passed} passed, {failed} failed")
 sys.exit(1 if failed else 0)
