@@ -18,8 +18,7 @@ using namespace holdfast;
 
 namespace {
 
-constexpr double kG = 10, kTau = 2, kMu = 1, kH = 0.5,
-                 kPlug = kG * (kH - kTau / kG) * (kH - kTau / kG) / (2 * kMu);
+constexpr double kG = 10, kTau = 2, kMu = 1, kH = 0.5;
 
 enum class Limit { Bingham, Clipped };
 
@@ -30,21 +29,20 @@ double Exact(double y, Limit limit) {
 }
 
 // The steady profile of cases/<scene> on n cells across, with `extra` options: L2 error of the velocity
-// against exact(y) over `scale`; *crossFlow the largest |v_y|.
+// against exact(y) over `scale`. Fully developed: no cross flow.
 template <class Profile>
-double ProfileError(const std::string &scene, int n, const std::string &extra, Profile exact, double scale,
-                    double *crossFlow) {
+double ProfileError(const std::string &scene, int n, const std::string &extra, Profile exact, double scale) {
   const std::string out = "out/test_" + scene;
   test::Scene("-options_file " HOLDFAST_SOURCE_DIR "/cases/" + scene + "/scene.opts -dm_plex_box_faces 2," +
               std::to_string(n) + " -holdfast_output " + out + " " + extra);
   const test::Table t = test::LoadTable(out + "/cells.0001.csv", 1);
   const size_t y = t.column("y"), u = t.column("velocity_x"), v = t.column("velocity_y");
-  double e2 = 0;
-  *crossFlow = 0;
+  double e2 = 0, crossFlow = 0;
   for (const auto &r : t.rows) {
     e2 += std::pow(r[u] - exact(r[y]), 2);
-    *crossFlow = std::max(*crossFlow, std::fabs(r[v]));
+    crossFlow = std::max(crossFlow, std::fabs(r[v]));
   }
+  EXPECT_LT(crossFlow, 1e-10 * scale) << scene << ": fully developed, no cross flow";
   const double e = std::sqrt(e2 / t.rows.size()) / scale;
   PetscPrintf(PETSC_COMM_WORLD, "%s %3d cells, %s: relative L2 error %.3e\n", scene.c_str(), n, extra.c_str(),
               e);
@@ -53,11 +51,8 @@ double ProfileError(const std::string &scene, int n, const std::string &extra, P
 
 // The channel: error over the limit's plug speed.
 double ChannelError(int n, const std::string &extra, Limit limit = Limit::Bingham) {
-  double vmax;
-  const double e = ProfileError(
-      "bingham-channel", n, extra, [limit](double y) { return Exact(y, limit); }, Exact(kH, limit), &vmax);
-  EXPECT_LT(vmax, 1e-10 * kPlug) << "fully developed: no cross flow";
-  return e;
+  return ProfileError(
+      "bingham-channel", n, extra, [limit](double y) { return Exact(y, limit); }, Exact(kH, limit));
 }
 
 } // namespace
@@ -110,14 +105,11 @@ constexpr double kLid = 2.45, kLayer = 0.7;
 
 // The steady Couette gap on n cells: error over the lid speed.
 double CouetteError(int n, const std::string &extra) {
-  double vmax;
   const auto exact = [](double y) {
     const double s = std::max(y - (1 - kLayer), 0.0);
     return kG * s * s / (2 * kMu);
   };
-  const double e = ProfileError("bingham-couette", n, extra, exact, kLid, &vmax);
-  EXPECT_LT(vmax, 1e-10 * kLid) << "fully developed: no cross flow";
-  return e;
+  return ProfileError("bingham-couette", n, extra, exact, kLid);
 }
 
 } // namespace
