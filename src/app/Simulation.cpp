@@ -115,6 +115,7 @@ PetscErrorCode Simulation::setUp(MPI_Comm comm) {
   PetscCall(setUpSolver());
   PetscCall(
       checkpoint_.setUp(mesh_, *assembler_, U_, physics_->layout().components, physics_->layout().globals));
+  nextCheckpoint_ = opt_.checkpointInterval;
   if (!opt_.restart.empty()) PetscCall(restart());
   return 0;
 }
@@ -567,7 +568,6 @@ PetscErrorCode Simulation::record(PetscInt step, double time, double dt, PetscIn
   lastKrylov_ = krylov;
   if (step == 0) {
     lastCheckpointWall_ = now;
-    nextCheckpoint_ = opt_.checkpointInterval;
     wallStart_ = now;
     const std::string path = opt_.outputDir + "/series.csv";
     int opened = 1;
@@ -642,11 +642,12 @@ PetscErrorCode Simulation::run() {
   }
   PetscCallMPI(MPI_Barrier(comm_));
   if (opt_.ida) return runIda();
-  std::signal(SIGTERM, OnStopSignal); // after PetscInitialize, whose handler would end the run at once
-  std::signal(SIGINT, OnStopSignal);
+  // Over PETSc's handlers, which would end the run at once; theirs again after the solve.
+  const auto previousTerm = std::signal(SIGTERM, OnStopSignal),
+             previousInt = std::signal(SIGINT, OnStopSignal);
   PetscCall(TSSolve(ts_, U_));
-  std::signal(SIGTERM, SIG_DFL);
-  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, previousTerm);
+  std::signal(SIGINT, previousInt);
   PetscCheck(
       !stopSignal_, comm_, PETSC_ERR_USER,
       "Stopped by signal %d. Continue with the same options and -holdfast_restart %s (output written so far "

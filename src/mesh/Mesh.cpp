@@ -184,6 +184,20 @@ PetscErrorCode OriginalPointNumbers(DM dm, PetscSF migration, std::vector<PetscI
   return 0;
 }
 
+// The first place on this rank where a check of the mesh failed; the verdict over all ranks.
+struct FirstFailure {
+  int found = 0;
+  double at[3] = {0, 0, 0};
+  void note(const double *x) {
+    if (!found) std::copy(x, x + 3, at);
+    found = 1;
+  }
+  PetscErrorCode anywhere(MPI_Comm comm, int *any) const {
+    PetscCallMPI(MPI_Allreduce(&found, any, 1, MPI_INT, MPI_MAX, comm));
+    return 0;
+  }
+};
+
 PetscErrorCode BoxRegion(const double *xf, const double *lo, const double *hi, int dim, int *region) {
   const double tol = 1e-9;
   *region = -1;
@@ -382,29 +396,24 @@ PetscErrorCode CreateMesh(MPI_Comm comm, Mesh *mesh) {
     PetscCheck(mesh->originalCell[c] >= 0 && mesh->originalCell[c] < serialCells, PETSC_COMM_SELF,
                PETSC_ERR_PLIB, "Cell %" PetscInt_FMT " has no number in the serial mesh", c);
 
-  // Cell geometry. An inverted or degenerate cell (a Gmsh file with a flipped element) has no positive
-  // volume; the finite-volume fluxes would divide by it.
+  // Cell geometry. A degenerate cell (collapsed vertices) has no positive volume, and the finite-volume
+  // fluxes divide by it. (PETSc's volume is unsigned: inverted cells are found with the faces below.)
   mesh->cells.resize(nCells);
-  int degenerate = 0;
-  double degenerateAt[3] = {0, 0, 0}, degenerateVolume = 0;
+  FirstFailure degenerate;
   for (PetscInt c = 0; c < nCells; ++c) {
     PetscReal vol, x[3] = {0, 0, 0};
     PetscCall(DMPlexComputeCellGeometryFVM(dm, c, &vol, x, NULL));
     for (int k = 0; k < dim; ++k) mesh->cells[c].x[k] = x[k];
     mesh->cells[c].volume = vol;
-    if (!(vol > 0 && std::isfinite(vol)) && !degenerate) {
-      degenerate = 1;
-      degenerateVolume = vol;
-      for (int k = 0; k < 3; ++k) degenerateAt[k] = x[k];
-    }
+    if (!(vol > 0 && std::isfinite(vol))) degenerate.note(mesh->cells[c].x);
   }
   int anyDegenerate;
-  PetscCallMPI(MPI_Allreduce(&degenerate, &anyDegenerate, 1, MPI_INT, MPI_MAX, comm));
+  PetscCall(degenerate.anywhere(comm, &anyDegenerate));
   PetscCheck(
       !anyDegenerate, comm, PETSC_ERR_ARG_WRONG,
-      "The mesh has an inverted or degenerate cell (on some rank; here with volume %g at (%g, %g, %g)): "
-      "every cell needs a positive volume",
-      degenerateVolume, degenerateAt[0], degenerateAt[1], degenerateAt[2]);
+      "The mesh has a degenerate cell (on some rank; here at (%g, %g, %g)): every cell needs a positive "
+      "volume",
+      degenerate.at[0], degenerate.at[1], degenerate.at[2]);
 
   PetscCall(RegionNames(dm, fromFile, (int)dim, &mesh->regions));
   std::vector<DMLabel> labels;
@@ -421,8 +430,7 @@ PetscErrorCode CreateMesh(MPI_Comm comm, Mesh *mesh) {
     }
 
   // Faces.
-  int unnamed = 0; // a boundary face outside every named region (checked on all ranks below)
-  double unnamedAt[3] = {0, 0, 0};
+  FirstFailure unnamed; // a boundary face outside every named region
   mesh->cellFaces.assign(nCells, {});
   for (PetscInt f = fStart; f < fEnd; ++f) {
     PetscInt ns;
@@ -472,10 +480,7 @@ PetscErrorCode CreateMesh(MPI_Comm comm, Mesh *mesh) {
         x[1] = -s * g.x[0] + c * g.x[1];
         PetscCall(BoxRegion(x, box.lower, box.upper, (int)dim, &g.region));
       }
-      if (g.region < 0 && !unnamed) {
-        unnamed = 1;
-        for (int k = 0; k < 3; ++k) unnamedAt[k] = g.x[k];
-      }
+      if (g.region < 0) unnamed.note(g.x);
     }
     const int id = (int)mesh->faces.size();
     mesh->faces.push_back(g);
@@ -483,25 +488,21 @@ PetscErrorCode CreateMesh(MPI_Comm comm, Mesh *mesh) {
       if (mesh->level[supp[s]] <= 1) mesh->cellFaces[supp[s]].push_back(id);
   }
   int anyUnnamed;
-  PetscCallMPI(MPI_Allreduce(&unnamed, &anyUnnamed, 1, MPI_INT, MPI_MAX, comm));
+  PetscCall(unnamed.anywhere(comm, &anyUnnamed));
   PetscCheck(
       !anyUnnamed, comm, PETSC_ERR_ARG_WRONG,
       "A boundary face (on some rank; here at (%g, %g, %g)) belongs to no named boundary region; give every "
       "boundary a Gmsh physical name",
-      unnamedAt[0], unnamedAt[1], unnamedAt[2]);
+      unnamed.at[0], unnamed.at[1], unnamed.at[2]);
   // A tangled or inverted cell (vertices moved across a face) has its centre outside one of its faces.
-  int tangled = 0;
-  double tangledAt[3] = {0, 0, 0};
+  FirstFailure tangled;
   for (PetscInt c = 0; c < nCells; ++c) {
     CellGeom &cg = mesh->cells[c];
     for (int id : mesh->cellFaces[c]) {
       const FaceGeom &g = mesh->faces[id];
       double side = 0; // (x_f - x_c).n_out
       for (int k = 0; k < dim; ++k) side += (g.x[k] - cg.x[k]) * g.n[k] * (g.left == c ? 1 : -1);
-      if (!(side > 0) && !tangled) {
-        tangled = 1;
-        std::copy(cg.x, cg.x + 3, tangledAt);
-      }
+      if (!(side > 0)) tangled.note(cg.x);
       double dk = 0;
       for (int k = 0; k < dim; ++k) dk += (g.x[k] - cg.x[k]) * (g.x[k] - cg.x[k]);
       const double dist = g.right >= 0 ? g.dist : std::sqrt(dk);
@@ -510,12 +511,12 @@ PetscErrorCode CreateMesh(MPI_Comm comm, Mesh *mesh) {
     }
   }
   int anyTangled;
-  PetscCallMPI(MPI_Allreduce(&tangled, &anyTangled, 1, MPI_INT, MPI_MAX, comm));
+  PetscCall(tangled.anywhere(comm, &anyTangled));
   PetscCheck(
       !anyTangled, comm, PETSC_ERR_ARG_WRONG,
       "The mesh has an inverted or tangled cell (on some rank; here the cell at (%g, %g, %g), whose centre "
       "lies outside one of its faces)%s",
-      tangledAt[0], tangledAt[1], tangledAt[2],
+      tangled.at[0], tangled.at[1], tangled.at[2],
       fromFile ? "" : ": -holdfast_mesh_distortion may be too large for this mesh");
   PetscCall(FindGlobalHost(dm, &mesh->globalHost));
   return 0;
