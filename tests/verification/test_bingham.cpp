@@ -131,26 +131,27 @@ TEST(Bingham, CouetteWithAPartlyYieldedGap) {
 namespace {
 
 // cases/drucker-prager-slope: a cohesionless layer (phi = 20 degrees: tan(beta_c) = 3 alpha_phi) of depth
-// D = 1 m under gravity turned beta from the bed's normal. Above beta_c it slides with
-// mu_min u'(z) = rho g (sin beta - 3 alpha_phi cos beta) z at depth z; returns the L2 error over the
-// surface speed, and the largest speed.
-double SlopeError(int n, double betaDegrees, const std::string &extra, double *maxSpeed) {
+// D = 1 m under gravity turned beta from the bed's normal, so the shear stress at depth z is
+// rho g sin(beta) z and the yield stress 3 alpha_phi rho g cos(beta) z. The steady profile is linear in its
+// shear stress: viscosity u'(z) = stress z. Returns the L2 error against it over the surface speed, and
+// the largest speed.
+double SlopeError(int n, double betaDegrees, const std::string &extra, double stress, double viscosity,
+                  double *maxSpeed) {
   const std::string out = "out/test_bingham_slope";
-  const double b = betaDegrees * M_PI / 180, g = 10, rho = 1000, mu = 1000, D = 1;
+  const double b = betaDegrees * M_PI / 180, g = 10, D = 1;
   char gravity[96];
   std::snprintf(gravity, sizeof gravity, "%.17g,%.17g", g * std::sin(b), -g * std::cos(b));
   test::Scene("-options_file " HOLDFAST_SOURCE_DIR
               "/cases/drucker-prager-slope/scene.opts -dm_plex_box_faces 2," +
               std::to_string(n) + " -flow_gravity " + gravity + " -holdfast_output " + out + " " + extra);
-  const double t = std::tan(20 * M_PI / 180), alpha3 = 3 * t / std::sqrt(9 + 12 * t * t);
-  const double K = rho * g * (std::sin(b) - alpha3 * std::cos(b)), surface = K * D * D / (2 * mu);
+  const double surface = stress * D * D / (2 * viscosity);
   const test::Table tab = test::LoadTable(out + "/cells.0001.csv", 1);
   const size_t y = tab.column("y"), u = tab.column("velocity_x"), v = tab.column("velocity_y");
   double e2 = 0;
   *maxSpeed = 0;
   for (const auto &r : tab.rows) {
     const double z = D - r[y];
-    e2 += std::pow(r[u] - K * (D * D - z * z) / (2 * mu), 2);
+    e2 += std::pow(r[u] - stress * (D * D - z * z) / (2 * viscosity), 2);
     *maxSpeed = std::max(*maxSpeed, std::hypot(r[u], r[v]));
   }
   const double e = std::sqrt(e2 / tab.rows.size()) / std::fabs(surface);
@@ -160,13 +161,26 @@ double SlopeError(int n, double betaDegrees, const std::string &extra, double *m
   return e;
 }
 
+constexpr double kSlopeRho = 1000, kSlopeG = 10, kSlopeMuMin = 1000;
+
+double SlopeShear(double betaDegrees) {
+  return kSlopeRho * kSlopeG * std::sin(betaDegrees * M_PI / 180);
+}
+
+// The Bingham limit's excess of the shear stress over the yield stress
+double SlopeExcess(double betaDegrees) {
+  const double t = std::tan(20 * M_PI / 180), alpha3 = 3 * t / std::sqrt(9 + 12 * t * t);
+  return SlopeShear(betaDegrees) - alpha3 * kSlopeRho * kSlopeG * std::cos(betaDegrees * M_PI / 180);
+}
+
 } // namespace
 
 TEST(DruckerPragerSlope, SlidesAboveTheCriticalAngleWithTheExactProfile) {
   // 30 degrees > beta_c = 18.6: yielded at every depth (no plug), so every face rule is second order
   // (measured 6.25e-4, 1.56e-4 relative, order 2.00; surface speed 1.047 m/s).
   double speed;
-  const double e20 = SlopeError(20, 30, "", &speed), e40 = SlopeError(40, 30, "", &speed);
+  const double e20 = SlopeError(20, 30, "", SlopeExcess(30), kSlopeMuMin, &speed),
+               e40 = SlopeError(40, 30, "", SlopeExcess(30), kSlopeMuMin, &speed);
   EXPECT_GT(test::Order(e20, e40), 1.95);
   EXPECT_LT(e40, 1.7e-4);
   EXPECT_NEAR(speed, 1.047, 2e-3);
@@ -175,7 +189,32 @@ TEST(DruckerPragerSlope, SlidesAboveTheCriticalAngleWithTheExactProfile) {
 TEST(DruckerPragerSlope, RestsBelowTheCriticalAngle) {
   // 10 degrees < beta_c: the regularised layer creeps at tan(beta)/(3 alpha_phi m_c) per second, a few
   // micrometres per second at m_c = 1e5 s (measured 7.3e-6 m/s on 20 cells).
-  double speed;
-  SlopeError(20, 10, "", &speed);
+  double speed; // only the speed: the regularised creep has no closed-form profile
+  SlopeError(20, 10, "", SlopeShear(10), kSlopeMuMin, &speed);
   EXPECT_LT(speed, 1e-5);
+}
+
+// The clipping form's limits on the slope: where the shear stress exceeds tau_y the stress is
+// mu_min lambda_dot (a Newtonian layer of mu_min, not Bingham's tau_y + mu_min lambda_dot); below the
+// critical angle the layer is a Newtonian creep of mu_max, so its speed falls as 1/mu_max.
+TEST(DruckerPragerSlope, ClippingSlidesAsANewtonianLayerOfMuMin) {
+  // measured 6.25e-4, 1.56e-4 relative, order 2.00; surface speed 2.5 m/s
+  const std::string clip = "-granular_regularisation clipping -granular_viscosity_max 1e6";
+  double speed;
+  const double e20 = SlopeError(20, 30, clip, SlopeShear(30), kSlopeMuMin, &speed),
+               e40 = SlopeError(40, 30, clip, SlopeShear(30), kSlopeMuMin, &speed);
+  EXPECT_GT(test::Order(e20, e40), 1.95);
+  EXPECT_LT(e40, 1.7e-4);
+}
+
+TEST(DruckerPragerSlope, ClippingCreepsBelowTheCriticalAngleAtOneOverMuMax) {
+  // measured: relative L2 error 6.25e-4 for both, surface speeds 8.682e-4 and 8.682e-6 m/s
+  double slow, fast;
+  const double e6 = SlopeError(20, 10, "-granular_regularisation clipping -granular_viscosity_max 1e6",
+                               SlopeShear(10), 1e6, &fast);
+  const double e8 = SlopeError(20, 10, "-granular_regularisation clipping -granular_viscosity_max 1e8",
+                               SlopeShear(10), 1e8, &slow);
+  EXPECT_LT(e6, 7e-4);
+  EXPECT_LT(e8, 7e-4);
+  EXPECT_NEAR(fast / slow, 100, 0.1);
 }
