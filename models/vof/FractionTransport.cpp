@@ -12,9 +12,16 @@ PetscErrorCode FractionTransport::create(MPI_Comm comm, const std::string &name,
                               3, kFractionSchemeNames[scheme], &scheme, NULL));
   PetscCall(PetscOptionsReal("-vof_hric_angle_exponent", "HRIC angle-blend exponent C_theta [-]", NULL,
                              t->scheme_.angleExponent, &t->scheme_.angleExponent, NULL));
+  PetscCall(
+      PetscOptionsReal("-vof_hric_smoothing",
+                       "Width of HRIC's rounded corners in the normalised donor value, 0 for sharp corners "
+                       "(smooth ones keep Newton's derivative two-sided where iterates are clipped) [-]",
+                       NULL, t->scheme_.smoothing, &t->scheme_.smoothing, NULL));
   PetscOptionsEnd();
   PetscCheck(t->scheme_.angleExponent >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-vof_hric_angle_exponent must be >= 0");
+  PetscCheck(t->scheme_.smoothing >= 0 && t->scheme_.smoothing <= 0.25, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-vof_hric_smoothing must be in [0, 0.25], got %g", (double)t->scheme_.smoothing);
   t->scheme_.scheme = (FractionScheme)scheme;
   t->mix_ = mix;
   t->porous_ = porous;

@@ -14,6 +14,7 @@ inline const char *const kFractionSchemeNames[] = {"hric", "upwind", "cds"};
 struct HricFaceValue {
   FractionScheme scheme = FractionScheme::Hric;
   double angleExponent = 0.5; // C_theta of the angle blend [-]
+  double smoothing = 0;       // width delta of the rounded corners of the normalised diagram [-]
 
   // cD, cA: donor and acceptor values; gradD: donor gradient; dDA: x_A - x_D; courant: |F| dt / V_D.
   template <class S>
@@ -32,14 +33,24 @@ struct HricFaceValue {
     const double den = value(cA) - value(cU);
     if (std::fabs(den) < 1e-12) return cD;
     const double cDn = (value(cD) - value(cU)) / den; // normalised donor value
-    // Bounded downwind scheme in physical variables.
+    // Bounded downwind scheme in physical variables: cf = cD + den B(cDn) with the tent B(x) = min(x, 1 - x)
+    // on [0, 1], 0 outside. Its corners at x = 0 and 1 lie where cD equals cU or cA, which is where
+    // iterates clipped into [0, 1] land, and there Newton's one-sided derivative can point the wrong way.
+    // A smoothing width delta rounds those two corners by parabolas (B = x^2 / (2 delta) on [0, delta]):
+    // C1 there and still zero outside [0, 1], so the scheme stays bounded and is at most delta den / 2
+    // less compressive. delta = 0 is the sharp HRIC.
+    const double delta = smoothing;
     S cf;
     if (cDn < 0.0 || cDn > 1.0)
       cf = cD;
+    else if (cDn < delta)
+      cf = cD + (cD - cU) * (cD - cU) / (2.0 * delta * (cA - cU));
+    else if (cDn > 1.0 - delta)
+      cf = cD + (cA - cD) * (cA - cD) / (2.0 * delta * (cA - cU));
     else if (cDn < 0.5)
-      cf = 2.0 * cD - cU;
+      cf = 2.0 * cD - cU - 0.5 * delta * (cA - cU);
     else
-      cf = cA;
+      cf = cA - 0.5 * delta * (cA - cU);
     // Courant blend: full compression below Co = 0.3, upwind above 0.7.
     S wCo = 1.0;
     if (value(courant) > 0.7)

@@ -127,6 +127,34 @@ TEST(HricFaceValue, ADDerivativeMatchesFiniteDifferencesOnEveryBranch) {
   EXPECT_GT(checked, 5000);
 }
 
+// Where the donor equals the acceptor (both clipped to 1 beside an interface, say), the sharp scheme has
+// a corner: its one-sided slopes in the donor value differ by the blend weight. The rounded corners of
+// -vof_hric_smoothing make them agree, and keep the face value between donor and acceptor.
+TEST(HricFaceValue, SmoothingRoundsTheCornersWhereDonorEqualsAcceptor) {
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<double> u01(0, 1), ug(-3, 3), uco(0, 0.6);
+  const double d[2] = {0.1, 0.03};
+  HricFaceValue sharp, smooth;
+  smooth.smoothing = 0.1;
+  double worstSharp = 0, worstSmooth = 0;
+  for (int sample = 0; sample < 2000; ++sample) {
+    const double c = u01(gen), grad[2] = {ug(gen), ug(gen)}, co = uco(gen), e = 1e-7;
+    for (const HricFaceValue *h : {&sharp, &smooth}) {
+      const double f0 = h->faceValue(c, c, grad, d, 2, 0.5, co);
+      const double jump = std::fabs((h->faceValue(c + e, c, grad, d, 2, 0.5, co) - f0) / e -
+                                    (f0 - h->faceValue(c - e, c, grad, d, 2, 0.5, co)) / e);
+      (h == &sharp ? worstSharp : worstSmooth) = std::max(h == &sharp ? worstSharp : worstSmooth, jump);
+    }
+    const double cD = u01(gen), cA = u01(gen), cf = smooth.faceValue(cD, cA, grad, d, 2, 0.5, co);
+    ASSERT_GE(cf, std::min(cD, cA) - 1e-14);
+    ASSERT_LE(cf, std::max(cD, cA) + 1e-14);
+  }
+  EXPECT_GT(worstSharp, 0.5) << "the sharp corner";
+  // C1: the one-sided slopes differ by e f'' only (measured 5.6e-5 with steps e = 1e-7), against a
+  // corner's jump of the order of the blend weight
+  EXPECT_LT(worstSmooth, 1e-4) << "rounded";
+}
+
 // Table 2.1 against the thesis' own numbers (ch. 2 digest section 1.3), nu = 1e-6 m^2/s.
 TEST(ResistanceLaw, ReproducesTheThesisCoefficients) {
   ResistanceParameters engelund;
