@@ -136,15 +136,17 @@ TEST(HricFaceValue, SmoothingRoundsTheCornersWhereDonorEqualsAcceptor) {
   const double d[2] = {0.1, 0.03};
   HricFaceValue sharp, smooth;
   smooth.smoothing = 0.1;
+  // difference of the one-sided slopes in the donor value at donor = acceptor = c
+  auto cornerJump = [&d](const HricFaceValue &h, double c, const double *grad, double co) {
+    const double e = 1e-7, f0 = h.faceValue(c, c, grad, d, 2, 0.5, co);
+    return std::fabs((h.faceValue(c + e, c, grad, d, 2, 0.5, co) - f0) / e -
+                     (f0 - h.faceValue(c - e, c, grad, d, 2, 0.5, co)) / e);
+  };
   double worstSharp = 0, worstSmooth = 0;
   for (int sample = 0; sample < 2000; ++sample) {
-    const double c = u01(gen), grad[2] = {ug(gen), ug(gen)}, co = uco(gen), e = 1e-7;
-    for (const HricFaceValue *h : {&sharp, &smooth}) {
-      const double f0 = h->faceValue(c, c, grad, d, 2, 0.5, co);
-      const double jump = std::fabs((h->faceValue(c + e, c, grad, d, 2, 0.5, co) - f0) / e -
-                                    (f0 - h->faceValue(c - e, c, grad, d, 2, 0.5, co)) / e);
-      (h == &sharp ? worstSharp : worstSmooth) = std::max(h == &sharp ? worstSharp : worstSmooth, jump);
-    }
+    const double c = u01(gen), grad[2] = {ug(gen), ug(gen)}, co = uco(gen);
+    worstSharp = std::max(worstSharp, cornerJump(sharp, c, grad, co));
+    worstSmooth = std::max(worstSmooth, cornerJump(smooth, c, grad, co));
     const double cD = u01(gen), cA = u01(gen), cf = smooth.faceValue(cD, cA, grad, d, 2, 0.5, co);
     ASSERT_GE(cf, std::min(cD, cA) - 1e-14);
     ASSERT_LE(cf, std::max(cD, cA) + 1e-14);
