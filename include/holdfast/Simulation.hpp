@@ -2,6 +2,7 @@
 // A run of one scene: mesh, physics, layout, assembly, the time stepper, monitors and output.
 #include "holdfast/Assembler.hpp"
 #include "holdfast/Checkpoint.hpp"
+#include "holdfast/StepPredictor.hpp"
 #include "holdfast/FieldSets.hpp"
 #include "holdfast/Mesh.hpp"
 #include "holdfast/Physics.hpp"
@@ -89,6 +90,7 @@ private:
   double operatorStep_ = 0; // StepContext::fixedOperatorStep of the TS callbacks (0: the step)
   PetscInt lastNewton_ = 0, lastKrylov_ = 0, rejected_ = 0;
   Checkpoint checkpoint_;
+  StepPredictor predictor_;              // the first Newton iterate of a step (-holdfast_predictor)
   std::vector<std::string> checkpoints_; // written by this run, oldest first (the last two are kept)
   std::string lastCheckpoint_;
   double nextCheckpoint_ = 0, lastCheckpointWall_ = 0;

@@ -120,18 +120,23 @@ PetscErrorCode Simulation::setUp(MPI_Comm comm) {
   return 0;
 }
 
-// The state, time, step and output clocks of the checkpoint. BDF2 (-ts_type bdf) starts again at first order:
-// its previous level is not in the checkpoint.
+// The state, time, step and output clocks of the checkpoint, and the state before it for the step
+// predictor. BDF2 (-ts_type bdf) starts again at first order: its previous level is not in the checkpoint.
 PetscErrorCode Simulation::restart() {
   RunClock clock;
-  std::vector<double> G;
-  PetscCall(checkpoint_.read(opt_.restart, U_, &G, &clock));
-  if (!G.empty()) {
+  std::vector<double> G, Gprevious;
+  Vec previous;
+  PetscCall(VecDuplicate(U_, &previous));
+  PetscCall(checkpoint_.read(opt_.restart, U_, &G, &clock, previous, &Gprevious));
+  for (auto [V, g] : {std::pair<Vec, std::vector<double> *>{U_, &G}, {previous, &Gprevious}}) {
+    if (g->empty()) continue;
     PetscScalar *u;
-    PetscCall(VecGetArray(U_, &u));
-    assembler_->setGlobalValues(u, G.data());
-    PetscCall(VecRestoreArray(U_, &u));
+    PetscCall(VecGetArray(V, &u));
+    assembler_->setGlobalValues(u, g->data());
+    PetscCall(VecRestoreArray(V, &u));
   }
+  PetscCall(predictor_.restore(U_, previous, clock.previousStep));
+  PetscCall(VecDestroy(&previous));
   PetscCheck(clock.time < opt_.timeEnd, comm_, PETSC_ERR_ARG_OUTOFRANGE,
              "The checkpoint %s is at t = %g s, not before -holdfast_time_end %g s", opt_.restart.c_str(),
              clock.time, opt_.timeEnd);
@@ -202,10 +207,13 @@ PetscErrorCode Simulation::writeCheckpoint(PetscInt step, double time, double no
   clock.nextOutput = nextOutput_;
   clock.wall = now - wallStart_;
   clock.snapshots = snapshots_;
-  std::vector<double> G;
+  std::vector<double> G, Gprevious;
   PetscCall(assembler_->globalValues(U, &G));
+  Vec previous = predictor_.previous();
+  clock.previousStep = predictor_.previousStep();
+  if (previous) PetscCall(assembler_->globalValues(previous, &Gprevious));
   lastCheckpoint_ = opt_.outputDir + name;
-  PetscCall(checkpoint_.write(lastCheckpoint_, U, G, clock));
+  PetscCall(checkpoint_.write(lastCheckpoint_, U, G, clock, previous, Gprevious));
   checkpoints_.push_back(lastCheckpoint_);
   PetscMPIInt rank;
   PetscCallMPI(MPI_Comm_rank(comm_, &rank));
@@ -279,12 +287,17 @@ PetscErrorCode Simulation::setUpSolver() {
   PetscCall(TSAdaptSetType(adapt, TSADAPTNONE));
   PetscCall(TSSetFromOptions(ts_));
   PetscCall(excludeAlgebraicFromErrorTest());
-  const char *drivers[] = {"monolithic", "simple"};
-  PetscInt driver = 0;
+  const char *drivers[] = {"monolithic", "simple"}, *predictors[] = {"none", "linear"};
+  PetscInt driver = 0, predictor = 1;
   PetscOptionsBegin(comm_, NULL, "Driver", "holdfast");
   PetscCall(PetscOptionsEList("-holdfast_driver",
                               "Nonlinear solver of each step: monolithic Newton-Krylov, or segregated SIMPLE",
                               NULL, drivers, 2, drivers[driver], &driver, NULL));
+  PetscCall(
+      PetscOptionsEList("-holdfast_predictor",
+                        "First iterate of a step (implicit Euler and theta): the last state, or its linear "
+                        "extrapolation from the last two",
+                        NULL, predictors, 2, predictors[predictor], &predictor, NULL));
   PetscOptionsEnd();
   auto simple = std::make_unique<SimpleSolver>(physics_->layout());
   PetscCall(simple->readOptions(comm_)); // checked and listed in -help whichever driver runs
@@ -300,6 +313,10 @@ PetscErrorCode Simulation::setUpSolver() {
     PetscCall(SNESGetLineSearch(snes, &ls));
     PetscCall(SNESLineSearchSetPreCheck(ls, ProjectIntoBounds, this));
   }
+  // BDF2 extrapolates its own history; the one-step methods start from the last state without this.
+  PetscBool oneStep;
+  PetscCall(PetscObjectTypeCompareAny((PetscObject)ts_, &oneStep, TSBEULER, TSTHETA, TSCN, ""));
+  if (predictor == 1 && oneStep) PetscCall(predictor_.setUp(ts_, fieldSets_, U_));
   return 0;
 }
 
@@ -467,6 +484,12 @@ PetscErrorCode Simulation::errors(double time, std::vector<double> *err) {
 PetscErrorCode Simulation::PostStep(TS ts) {
   Simulation *sim;
   PetscCall(TSGetApplicationContext(ts, &sim));
+  Vec U;
+  PetscReal t, tPrev;
+  PetscCall(TSGetSolution(ts, &U));
+  PetscCall(TSGetTime(ts, &t));
+  PetscCall(TSGetPrevTime(ts, &tPrev));
+  PetscCall(sim->predictor_.accept(U, t - tPrev));
   PetscCall(NextStep(ts, sim));
   int signo = (int)gStopSignal;
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &signo, 1, MPI_INT, MPI_MAX, sim->comm_));

@@ -83,25 +83,43 @@ PetscErrorCode ReadValues(PetscViewer viewer, MPI_Comm comm, const char *name, P
 
 } // namespace
 
-PetscErrorCode Checkpoint::write(const std::string &path, Vec U, const std::vector<double> &G,
-                                 const RunClock &clock) {
+PetscErrorCode Checkpoint::writeCells(PetscViewer viewer, const char *name, Vec U) {
   PetscCall(VecScatterBegin(toSerial_, U, serial_, INSERT_VALUES, SCATTER_FORWARD));
   PetscCall(VecScatterEnd(toSerial_, U, serial_, INSERT_VALUES, SCATTER_FORWARD));
+  PetscCall(PetscObjectSetName((PetscObject)serial_, name));
+  PetscCall(VecView(serial_, viewer));
+  return 0;
+}
+
+PetscErrorCode Checkpoint::readCells(PetscViewer viewer, const char *name, Vec U) {
+  PetscCall(PetscObjectSetName((PetscObject)serial_, name));
+  PetscCall(VecLoad(serial_, viewer));
+  PetscCall(VecScatterBegin(toSerial_, serial_, U, INSERT_VALUES, SCATTER_REVERSE));
+  PetscCall(VecScatterEnd(toSerial_, serial_, U, INSERT_VALUES, SCATTER_REVERSE));
+  return 0;
+}
+
+PetscErrorCode Checkpoint::write(const std::string &path, Vec U, const std::vector<double> &G,
+                                 const RunClock &clock, Vec previous, const std::vector<double> &Gprevious) {
   const std::string tmp = path + ".tmp";
   PetscViewer viewer;
   PetscCall(PetscViewerHDF5Open(comm_, tmp.c_str(), FILE_MODE_WRITE, &viewer));
-  PetscCall(VecView(serial_, viewer));
+  PetscCall(writeCells(viewer, "cells", U));
+  const bool before = previous && clock.previousStep > 0;
+  if (before) PetscCall(writeCells(viewer, "previous_cells", previous));
   std::vector<double> times;
   for (const auto &s : clock.snapshots) times.push_back(s.second);
   if (globals_ > 0) PetscCall(WriteValues(viewer, comm_, "globals", G));
+  if (globals_ > 0 && before) PetscCall(WriteValues(viewer, comm_, "previous_globals", Gprevious));
   if (!times.empty()) PetscCall(WriteValues(viewer, comm_, "snapshot_times", times));
   const PetscInt ints[] = {clock.step, cells_, components_, globals_, (PetscInt)times.size()};
   const char *intNames[] = {"step", "cells", "components", "globals", "snapshots"};
   for (int i = 0; i < 5; ++i)
     PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", intNames[i], PETSC_INT, &ints[i]));
-  const double reals[] = {clock.time, clock.nextStep, clock.nextOutput, clock.wall};
-  const char *realNames[] = {"time", "next_step", "next_output", "wall"};
-  for (int i = 0; i < 4; ++i)
+  const double reals[] = {clock.time, clock.nextStep, clock.nextOutput, clock.wall,
+                          before ? clock.previousStep : 0.0};
+  const char *realNames[] = {"time", "next_step", "next_output", "wall", "previous_step"};
+  for (int i = 0; i < 5; ++i)
     PetscCall(PetscViewerHDF5WriteAttribute(viewer, "/", realNames[i], PETSC_DOUBLE, &reals[i]));
   PetscCall(PetscViewerDestroy(&viewer));
   PetscMPIInt rank;
@@ -113,7 +131,8 @@ PetscErrorCode Checkpoint::write(const std::string &path, Vec U, const std::vect
   return 0;
 }
 
-PetscErrorCode Checkpoint::read(const std::string &path, Vec U, std::vector<double> *G, RunClock *clock) {
+PetscErrorCode Checkpoint::read(const std::string &path, Vec U, std::vector<double> *G, RunClock *clock,
+                                Vec previous, std::vector<double> *Gprevious) {
   PetscBool exists;
   PetscCall(PetscTestFile(path.c_str(), 'r', &exists));
   PetscCheck(exists, comm_, PETSC_ERR_FILE_OPEN, "-holdfast_restart: cannot read the checkpoint %s",
@@ -135,15 +154,22 @@ PetscErrorCode Checkpoint::read(const std::string &path, Vec U, std::vector<doub
              ", %d and %d: restart with the options of the run "
              "that wrote it",
              path.c_str(), ints[1], ints[2], ints[3], cells_, components_, globals_);
-  double reals[4];
-  const char *realNames[] = {"time", "next_step", "next_output", "wall"};
-  for (int i = 0; i < 4; ++i)
-    PetscCall(PetscViewerHDF5ReadAttribute(viewer, "/", realNames[i], PETSC_DOUBLE, NULL, &reals[i]));
-  PetscCall(VecLoad(serial_, viewer));
-  PetscCall(VecScatterBegin(toSerial_, serial_, U, INSERT_VALUES, SCATTER_REVERSE));
-  PetscCall(VecScatterEnd(toSerial_, serial_, U, INSERT_VALUES, SCATTER_REVERSE));
+  double reals[5] = {0, 0, 0, 0, 0};
+  const char *realNames[] = {"time", "next_step", "next_output", "wall", "previous_step"};
+  for (int i = 0; i < 5; ++i) {
+    PetscBool has = PETSC_TRUE;
+    if (i == 4) PetscCall(PetscViewerHDF5HasAttribute(viewer, "/", realNames[i], &has)); // older files
+    if (has)
+      PetscCall(PetscViewerHDF5ReadAttribute(viewer, "/", realNames[i], PETSC_DOUBLE, NULL, &reals[i]));
+  }
+  PetscCall(readCells(viewer, "cells", U));
   G->assign(globals_, 0.0);
   if (globals_ > 0) PetscCall(ReadValues(viewer, comm_, "globals", globals_, G));
+  const bool before = previous && reals[4] > 0;
+  if (before) PetscCall(readCells(viewer, "previous_cells", previous));
+  if (Gprevious) Gprevious->assign(globals_, 0.0);
+  if (before && globals_ > 0 && Gprevious)
+    PetscCall(ReadValues(viewer, comm_, "previous_globals", globals_, Gprevious));
   std::vector<double> times;
   if (ints[4] > 0) PetscCall(ReadValues(viewer, comm_, "snapshot_times", ints[4], &times));
   PetscCall(PetscViewerDestroy(&viewer));
@@ -152,6 +178,7 @@ PetscErrorCode Checkpoint::read(const std::string &path, Vec U, std::vector<doub
   clock->nextStep = reals[1];
   clock->nextOutput = reals[2];
   clock->wall = reals[3];
+  clock->previousStep = before ? reals[4] : 0.0;
   clock->snapshots.clear();
   for (size_t i = 0; i < times.size(); ++i) clock->snapshots.push_back({(int)i, times[i]});
   return 0;

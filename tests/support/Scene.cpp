@@ -1,4 +1,5 @@
 #include "Scene.hpp"
+#include <cstdlib>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -42,7 +43,12 @@ std::vector<std::vector<double>> ReadTable(const std::string &path, std::vector<
   while (std::getline(in, line)) {
     std::vector<double> r;
     std::stringstream ls(line);
-    for (std::string s; std::getline(ls, s, ',');) r.push_back(std::stod(s));
+    // strtod, not stod: stod throws on a subnormal value (ERANGE), which the output may hold
+    for (std::string s; std::getline(ls, s, ',');) {
+      char *end = nullptr;
+      r.push_back(std::strtod(s.c_str(), &end));
+      if (end == s.c_str()) throw std::runtime_error(path + ": not a number: " + s);
+    }
     rows.push_back(r);
   }
   return rows;

@@ -42,7 +42,9 @@ double ProfileError(const std::string &scene, int n, const std::string &extra, P
     e2 += std::pow(r[u] - exact(r[y]), 2);
     crossFlow = std::max(crossFlow, std::fabs(r[v]));
   }
-  EXPECT_LT(crossFlow, 1e-10 * scale) << scene << ": fully developed, no cross flow";
+  // Round-off, to the nonlinear solver's tolerance: a step's first iterate, extrapolated from the last two
+  // states, carries the round-off of both (1.7e-10 of the scale on 2 ranks).
+  EXPECT_LT(crossFlow, 1e-9 * scale) << scene << ": fully developed, no cross flow";
   const double e = std::sqrt(e2 / t.rows.size()) / scale;
   PetscPrintf(PETSC_COMM_WORLD, "%s %3d cells, %s: relative L2 error %.3e\n", scene.c_str(), n, extra.c_str(),
               e);
