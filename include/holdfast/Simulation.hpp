@@ -2,11 +2,11 @@
 // A run of one scene: mesh, physics, layout, assembly, the time stepper, monitors and output.
 #include "holdfast/Assembler.hpp"
 #include "holdfast/Checkpoint.hpp"
-#include "holdfast/StepPredictor.hpp"
 #include "holdfast/FieldSets.hpp"
 #include "holdfast/Mesh.hpp"
 #include "holdfast/Physics.hpp"
 #include "holdfast/SimpleSolver.hpp"
+#include "holdfast/StepPredictor.hpp"
 #include <memory>
 #include <petscts.h>
 #include <string>

@@ -42,9 +42,7 @@ double ProfileError(const std::string &scene, int n, const std::string &extra, P
     e2 += std::pow(r[u] - exact(r[y]), 2);
     crossFlow = std::max(crossFlow, std::fabs(r[v]));
   }
-  // Round-off, to the nonlinear solver's tolerance: a step's first iterate, extrapolated from the last two
-  // states, carries the round-off of both (1.7e-10 of the scale on 2 ranks).
-  EXPECT_LT(crossFlow, 1e-9 * scale) << scene << ": fully developed, no cross flow";
+  EXPECT_LT(crossFlow, 1e-10 * scale) << scene << ": fully developed, no cross flow";
   const double e = std::sqrt(e2 / t.rows.size()) / scale;
   PetscPrintf(PETSC_COMM_WORLD, "%s %3d cells, %s: relative L2 error %.3e\n", scene.c_str(), n, extra.c_str(),
               e);
@@ -94,8 +92,10 @@ TEST(Bingham, PapanastasiouErrorShrinksWithMc) {
 
 TEST(Bingham, ClippingConvergesToItsOwnLimitAtFirstOrder) {
   // The clipped law's limit has a jump of the shear rate at the yield surface: first order (measured
-  // 3.02e-2, 1.51e-2, order 1.00, with mu_max = 1e4 Pa s).
-  const std::string clip = "-granular_regularisation clipping -granular_viscosity_max 1e4";
+  // 3.02e-2, 1.51e-2, order 1.00, with mu_max = 1e4 Pa s). Newton to 1e-10: at its default 1e-8 the steps'
+  // first iterates, extrapolated from the last two states, leave a cross flow of 1.6e-10 of the scale on 2
+  // ranks, above the round-off bound of ProfileError.
+  const std::string clip = "-granular_regularisation clipping -granular_viscosity_max 1e4 -snes_rtol 1e-10";
   const double e20 = ChannelError(20, clip, Limit::Clipped), e40 = ChannelError(40, clip, Limit::Clipped);
   EXPECT_NEAR(test::Order(e20, e40), 1.0, 0.05);
   EXPECT_LT(e40, 1.6e-2);
