@@ -295,7 +295,7 @@ PetscErrorCode Simulation::setUpSolver() {
                               NULL, drivers, 2, drivers[driver], &driver, NULL));
   PetscCall(
       PetscOptionsEList("-holdfast_predictor",
-                        "First iterate of a step (implicit Euler and theta): the last state, or its linear "
+                        "First iterate of a step (implicit Euler, Crank-Nicolson): the last state, or its linear "
                         "extrapolation from the last two",
                         NULL, predictors, 2, predictors[predictor], &predictor, NULL));
   PetscOptionsEnd();
@@ -313,9 +313,10 @@ PetscErrorCode Simulation::setUpSolver() {
     PetscCall(SNESGetLineSearch(snes, &ls));
     PetscCall(SNESLineSearchSetPreCheck(ls, ProjectIntoBounds, this));
   }
-  // BDF2 extrapolates its own history; the one-step methods start from the last state without this.
+  // Where Newton's unknown is the state at the end of the step; BDF2 extrapolates its own history, and
+  // TSTHETA's midpoint form solves for the state inside the step.
   PetscBool oneStep;
-  PetscCall(PetscObjectTypeCompareAny((PetscObject)ts_, &oneStep, TSBEULER, TSTHETA, TSCN, ""));
+  PetscCall(PetscObjectTypeCompareAny((PetscObject)ts_, &oneStep, TSBEULER, TSCN, ""));
   if (predictor == 1 && oneStep) PetscCall(predictor_.setUp(ts_, fieldSets_, U_));
   return 0;
 }
