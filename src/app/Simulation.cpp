@@ -293,11 +293,11 @@ PetscErrorCode Simulation::setUpSolver() {
   PetscCall(PetscOptionsEList("-holdfast_driver",
                               "Nonlinear solver of each step: monolithic Newton-Krylov, or segregated SIMPLE",
                               NULL, drivers, 2, drivers[driver], &driver, NULL));
-  PetscCall(
-      PetscOptionsEList("-holdfast_predictor",
-                        "First iterate of a step (implicit Euler, Crank-Nicolson): the last state, or its linear "
-                        "extrapolation from the last two",
-                        NULL, predictors, 2, predictors[predictor], &predictor, NULL));
+  PetscCall(PetscOptionsEList(
+      "-holdfast_predictor",
+      "First iterate of a step (implicit Euler, Crank-Nicolson): the last state, or its linear "
+      "extrapolation from the last two",
+      NULL, predictors, 2, predictors[predictor], &predictor, NULL));
   PetscOptionsEnd();
   auto simple = std::make_unique<SimpleSolver>(physics_->layout());
   PetscCall(simple->readOptions(comm_)); // checked and listed in -help whichever driver runs
