@@ -15,7 +15,7 @@ function(holdfast_mpi_test name exe)
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 endfunction()
 
-holdfast_test(unit_closures unit/test_closures.cpp unit/test_granular_closures.cpp)
+holdfast_test(unit_closures unit/test_closures.cpp unit/test_granular_closures.cpp unit/test_rolling_frame.cpp)
 add_test(NAME unit_closures COMMAND unit_closures)
 
 holdfast_test(verify_jacobian verification/test_jacobian.cpp)
@@ -77,3 +77,6 @@ holdfast_mpi_test(pressure_level verify_pressure_level)
 
 holdfast_test(verify_bingham verification/test_bingham.cpp)
 holdfast_mpi_test(bingham verify_bingham)
+
+holdfast_test(verify_hold verification/test_hold.cpp)
+holdfast_mpi_test(hold verify_hold)

@@ -8,6 +8,7 @@
 #include "models/granular/DisplacementTerm.hpp"
 #include "models/granular/DruckerPragerStress.hpp"
 #include "models/granular/SolidVelocityTerm.hpp"
+#include "models/frame/RollingFrame.hpp"
 #include "models/porous/PorousResistanceTerm.hpp"
 #include "models/vof/FractionTransport.hpp"
 #include <algorithm>
@@ -81,7 +82,9 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
            faceViscosity = (PetscInt)(granular ? FaceViscosityKind::Harmonic : FaceViscosityKind::Arithmetic);
   double dxRef = 0;
   const std::string icBoxOption = "-ic_" + m->phase_ + "_box";
-  PetscBool gravitySet = PETSC_FALSE, levelSet = PETSC_FALSE;
+  PetscBool gravitySet = PETSC_FALSE, levelSet = PETSC_FALSE, heapSet = PETSC_FALSE;
+  double heap[3] = {0, 0, 0};
+  PetscInt nheap = 3;
   PetscOptionsBegin(comm, NULL, "Incompressible (mixture) flow", "holdfast");
   PetscCall(PetscOptionsReal("-flow_density", "Density of the single fluid [kg/m^3]", NULL, mix.density,
                              &mix.density, NULL));
@@ -131,6 +134,13 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
                                 " below this height, measured against gravity from the origin (-g.x/|g|) [m]")
                                    .c_str(),
                                NULL, m->icLevel_, &m->icLevel_, &levelSet));
+    PetscCall(
+        PetscOptionsRealArray(("-ic_" + m->phase_ + "_heap").c_str(),
+                              ("Initial " + m->phase_ +
+                               " below the heap h_max - s (x1 - x_c)^2 (thesis 6.12): h_max [m], s [1/m], "
+                               "x_c [m]")
+                                  .c_str(),
+                              NULL, heap, &nheap, &heapSet));
     PetscCall(PetscOptionsEList(
         "-vof_interpolation", "Mixture rule of density and viscosity: linear (3.36) or arctan (3.52)", NULL,
         kInterpolationNames, 2, kInterpolationNames[interpolation], &interpolation, NULL));
@@ -165,6 +175,18 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
       m->floor_ = std::min(m->floor_, m->body_.gravity.height(x));
     }
   }
+  PetscCheck(!heapSet || nheap == 3, comm, PETSC_ERR_ARG_SIZ, "-ic_%s_heap needs h_max,s,x_c, got %d numbers",
+             m->phase_.c_str(), (int)nheap);
+  PetscCheck(!heapSet || dim == 2, comm, PETSC_ERR_SUP, "-ic_%s_heap is a two-dimensional heap",
+             m->phase_.c_str());
+  PetscCheck(!heapSet ||
+                 (std::isfinite(heap[0]) && std::isfinite(heap[1]) && heap[1] >= 0 && std::isfinite(heap[2])),
+             comm, PETSC_ERR_ARG_OUTOFRANGE, "-ic_%s_heap: h_max and x_c must be finite [m] and s >= 0 [1/m]",
+             m->phase_.c_str());
+  PetscCheck(!heapSet || (m->body_.gravity.axis() == dim - 1 && m->body_.gravity.g[dim - 1] < 0), comm,
+             PETSC_ERR_ARG_INCOMP, "-ic_%s_heap measures heights along x2 and needs gravity along -x2",
+             m->phase_.c_str());
+  if (heapSet) m->icHeap_.assign(heap, heap + 3);
   mix.interpolation.kind = (InterpolationKind)interpolation;
   PetscCheck(mix.interpolation.steepness > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-vof_interpolation_steepness must be positive");
@@ -227,6 +249,11 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
   m->terms_.push_back(std::move(term));
   if (m->porous_.active()) m->terms_.push_back(PorousResistanceTerm::create(m->layout_, &m->porous_));
   if (mms) m->terms_.push_back(ManufacturedSourceTerm::create(dim, &m->mms_));
+  { // a rolling hold: its body force in the balanced differences, its Coriolis force in momentum
+    std::unique_ptr<FlowTerm> coriolis;
+    PetscCall(CreateRollingFrame(comm, m->layout_, m->body_.gravity, &m->body_.frame, &coriolis));
+    if (coriolis) m->terms_.push_back(std::move(coriolis));
+  }
 
   PetscCall(ReadBoundaryConditions(comm, regions, dim, m->mms_.active, &m->bcs_));
   bool anyPressure = false;
@@ -286,6 +313,10 @@ void MixtureFlow::initialState(const CellGeom &cell, double *U) const {
       if (inside) c = 1.0;
     }
     if (body_.gravity.height(cell.x) <= icLevel_) c = 1.0;
+    if (!icHeap_.empty()) { // the part of a square cell of the same area below the surface: no staircase
+      const double side = std::sqrt(cell.volume);
+      c = std::max(c, std::clamp((heapTop(cell.x) - cell.x[1]) / side + 0.5, 0.0, 1.0));
+    }
     U[ic_] = c;
   }
   if (icHydrostatic_) {
@@ -303,6 +334,7 @@ double MixtureFlow::surfaceAbove(const double *x) const {
       over = over && x[k] >= icWaterBoxes_[b + 2 * k] && x[k] <= icWaterBoxes_[b + 2 * k + 1];
     if (over) top = std::max(top, icWaterBoxes_[b + 2 * dim_ - 1]);
   }
+  if (!icHeap_.empty()) top = std::max(top, heapTop(x));
   return top;
 }
 

@@ -101,6 +101,9 @@ private:
   void boundaryState(const FaceGeom &f, const CellGeom &c, const S *UP, const S *G, const StepContext &ctx,
                      S *UB) const;
   double surfaceAbove(const double *x) const; // height of the initial water's top above x, or -inf [m]
+  double heapTop(const double *x) const {     // the heap's surface above x [m]
+    return icHeap_[0] - icHeap_[1] * (x[0] - icHeap_[2]) * (x[0] - icHeap_[2]);
+  }
 
   Layout layout_;
   int dim_ = 2, iv_ = 0, ip_ = 2, ic_ = -1; // offsets of the velocity, pressure and heavy fraction (-1: none)
@@ -123,8 +126,9 @@ private:
   double icVelocity_[3] = {0, 0, 0};
   std::vector<double> icWaterBoxes_; // boxes of initial water, 2 dim numbers each [m]
   bool icHydrostatic_ = true;
-  double floor_ = 0;        // lowest height along gravity, for the surge-front monitor [m]
-  double icLevel_ = -1e300; // heavy phase below this height (-ic_<phase>_level) [m]
+  double floor_ = 0;           // lowest height along gravity, for the surge-front monitor [m]
+  double icLevel_ = -1e300;    // heavy phase below this height (-ic_<phase>_level) [m]
+  std::vector<double> icHeap_; // h_max, s, x_c of a heap (6.12), or empty
 };
 
 } // namespace holdfast

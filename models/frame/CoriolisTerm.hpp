@@ -1,0 +1,32 @@
+#pragma once
+// The Coriolis force of the rolling hold, -2 rho omega e3 x v per unit volume, on the velocity relative to
+// the hold: the non-inertial frame's only velocity-dependent part, implicit in the momentum rows (the AD
+// Jacobian gets its skew velocity-velocity block).
+#include "models/flow/FlowTerm.hpp"
+#include "models/frame/RollState.hpp"
+#include <memory>
+
+namespace holdfast {
+
+class CoriolisTerm : public FlowTermT<CoriolisTerm> {
+public:
+  static std::unique_ptr<FlowTerm> create(const Layout &layout, const PrescribedRoll &roll) {
+    auto t = std::make_unique<CoriolisTerm>();
+    t->roll_ = roll;
+    t->iv_ = layout.fields[layout.find(FieldRole::Velocity)].offset;
+    return t;
+  }
+  template <class S> void cellResidualT(const FlowCell<S> &cell, S *) const {
+    const double w = roll_.at(cell.ctx.time).rate;
+    const S *v = &cell.U[iv_];
+    // the force -2 w e3 x v = 2 w (v2, -v1), with the minus sign of a source in the residual
+    cell.force[0] -= 2.0 * w * cell.rho * v[1];
+    cell.force[1] += 2.0 * w * cell.rho * v[0];
+  }
+
+private:
+  PrescribedRoll roll_;
+  int iv_ = 0; // offset of the velocity
+};
+
+} // namespace holdfast

@@ -1,0 +1,65 @@
+#include "models/frame/RollingFrame.hpp"
+#include "models/frame/CoriolisTerm.hpp"
+#include "models/frame/RollingFramePotential.hpp"
+#include <cmath>
+
+namespace holdfast {
+
+PetscErrorCode CreateRollingFrame(MPI_Comm comm, const Layout &layout, const GravityPotential &gravity,
+                                  std::unique_ptr<BodyPotential> *potential,
+                                  std::unique_ptr<FlowTerm> *coriolis) {
+  static const char *const forms[] = {"literal", "noninertial"};
+  PetscReal amplitude = 0, period = 10, centre[2] = {0, 0};
+  PetscInt form = (PetscInt)FrameForm::NonInertial, ncentre = 2;
+  PetscBool rolling = PETSC_FALSE, withCoriolis = PETSC_TRUE, coriolisSet = PETSC_FALSE,
+            centreSet = PETSC_FALSE;
+  PetscOptionsBegin(comm, NULL, "Rolling hold (thesis 6.3.1)", "holdfast");
+  PetscCall(PetscOptionsReal("-frame_roll_amplitude",
+                             "Roll amplitude A_R of the prescribed roll A_R sin(2 pi t / T_R) (6.8) [deg]; "
+                             "the hold rolls only when this is given",
+                             NULL, amplitude, &amplitude, &rolling));
+  PetscCall(PetscOptionsReal("-frame_roll_period", "Roll period T_R [s]", NULL, period, &period, NULL));
+  PetscCall(PetscOptionsRealArray("-frame_roll_centre",
+                                  "Rotation centre x1,x2 (the ship's centre of gravity) [m]", NULL, centre,
+                                  &ncentre, &centreSet));
+  PetscCall(
+      PetscOptionsEList("-frame_form",
+                        "Body force of the rolling hold: literal (the thesis' 6.11, everything turned by "
+                        "R(alpha), no Coriolis) or noninertial (gravity seen from the hold, Euler, "
+                        "centrifugal and Coriolis terms)",
+                        NULL, forms, 2, forms[form], &form, NULL));
+  PetscCall(PetscOptionsBool("-frame_coriolis",
+                             "Coriolis force -2 omega x v in the momentum rows (noninertial form)", NULL,
+                             withCoriolis, &withCoriolis, &coriolisSet));
+  PetscOptionsEnd();
+  if (!rolling) return 0;
+  PetscCheck(layout.dim == 2, comm, PETSC_ERR_SUP,
+             "-frame_roll_amplitude: the rolling hold is two-dimensional");
+  PetscCheck(std::isfinite(amplitude) && std::fabs(amplitude) < 90, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-frame_roll_amplitude must lie in (-90, 90) [deg], got %g", amplitude);
+  PetscCheck(std::isfinite(period) && period > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-frame_roll_period must be positive [s], got %g", period);
+  PetscCheck(!centreSet || ncentre == 2, comm, PETSC_ERR_ARG_SIZ,
+             "-frame_roll_centre needs 2 components, got %d", (int)ncentre);
+  PetscCheck(std::isfinite(centre[0]) && std::isfinite(centre[1]), comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-frame_roll_centre must be finite [m]");
+  PetscCheck(gravity.g[0] == 0 && gravity.g[1] < 0, comm, PETSC_ERR_ARG_INCOMP,
+             "The rolling hold turns gravity (0, -g): -flow_gravity must point along -x2, got (%g, %g)",
+             gravity.g[0], gravity.g[1]);
+  PetscCheck(!(coriolisSet && withCoriolis && form == (PetscInt)FrameForm::Literal), comm,
+             PETSC_ERR_ARG_INCOMP,
+             "-frame_coriolis: the literal form (6.11) has no Coriolis term; use -frame_form noninertial");
+  RollingFrameForce force;
+  force.form = (FrameForm)form;
+  force.gravity = -gravity.g[1];
+  force.centre[0] = centre[0];
+  force.centre[1] = centre[1];
+  PrescribedRoll roll;
+  roll.amplitude = amplitude * M_PI / 180;
+  roll.period = period;
+  *potential = std::make_unique<RollingFramePotential>(force, roll);
+  if (force.form == FrameForm::NonInertial && withCoriolis) *coriolis = CoriolisTerm::create(layout, roll);
+  return 0;
+}
+
+} // namespace holdfast
