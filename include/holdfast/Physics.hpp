@@ -15,6 +15,8 @@ struct Monitor {
   enum Reduction { Sum, Max, Min };
   std::string name; // CSV column, with its unit, e.g. "water_volume_m3"
   Reduction reduction;
+  bool boundary = false; // a sum over the boundary faces (faceMonitors), not over the cells
+  int per = -1;          // a sum divided by the sum of monitor `per`: a mean (a centre of gravity)
 };
 
 struct StepContext {
@@ -79,9 +81,14 @@ public:
   virtual bool exactSolution(const double *, double, double *) const { return false; }
   // Courant number of a cell for a step dt, for the adaptive step (0: the physics has no transport).
   virtual double cellCourant(const CellGeom &, const double *, double) const { return 0.0; }
-  // Scalars monitored every step (CSV columns): a value per cell, reduced over the mesh.
+  // Scalars monitored every step (CSV columns): a value per cell from its state and gradients, reduced
+  // over the mesh, or (Monitor::boundary) a value per boundary face, summed, such as the force on a wall.
+  // Each writes the entries of its own monitors.
   virtual std::vector<Monitor> monitors() const { return {}; }
-  virtual void cellMonitors(const CellGeom &, const double *, double *) const {}
+  virtual void cellMonitors(const CellGeom &, const double * /*U*/, const double * /*Q*/, double /*time*/,
+                            double *) const {}
+  virtual void faceMonitors(const FaceGeom &, const CellGeom &, const double * /*U*/, const double * /*Q*/,
+                            const double * /*G*/, const StepContext &, double *) const {}
   // Derived cell quantities written with each snapshot (e.g. strains), computed from a cell's state and
   // its reconstructed gradients Q at a time; names are CSV columns.
   virtual std::vector<std::string> derivedFields() const { return {}; }

@@ -46,7 +46,7 @@ public:
   // L2 errors against the exact solution per field (pressure with its mean removed when gauged).
   PetscErrorCode errors(double time, std::vector<double> *err);
   // Global reductions of the physics' monitors.
-  PetscErrorCode monitorValues(Vec U, std::vector<double> *values);
+  PetscErrorCode monitorValues(Vec U, double time, std::vector<double> *values);
   // fixedOperatorStep: see StepContext.
   PetscErrorCode evaluateResidual(double time, double dt, Vec U, Vec Udot, Vec F,
                                   double fixedOperatorStep = 0);

@@ -251,7 +251,8 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
   if (mms) m->terms_.push_back(ManufacturedSourceTerm::create(dim, &m->mms_));
   { // a rolling hold: its body force in the balanced differences, its Coriolis force in momentum
     std::unique_ptr<FlowTerm> coriolis;
-    PetscCall(CreateRollingFrame(comm, m->layout_, m->body_.gravity, &m->body_.frame, &coriolis));
+    PetscCall(
+        CreateRollingFrame(comm, m->layout_, m->body_.gravity, &m->body_.frame, &coriolis, m->rollCentre_));
     if (coriolis) m->terms_.push_back(std::move(coriolis));
   }
 
@@ -290,8 +291,40 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
                              std::make_pair(FlowTerm::kGlobal, &m->globalTerms_)})
       if (k & bit) list->push_back(t.get());
   }
+  m->regions_ = regions;
+  { // the regions with boundary faces (a wall, not a volume), on any rank
+    std::vector<int> local(regions.size(), 0);
+    for (const FaceGeom &f : mesh.faces)
+      if (f.right < 0 && f.region >= 0) local[f.region] = 1;
+    m->boundaryRegion_.assign(regions.size(), 0);
+    PetscCallMPI(
+        MPI_Allreduce(local.data(), m->boundaryRegion_.data(), (int)regions.size(), MPI_INT, MPI_MAX, comm));
+  }
+  m->setMonitors();
   *physics = std::move(m);
   return 0;
+}
+
+void MixtureFlow::setMonitors() {
+  int next = ic_ >= 0 ? 7 : 2; // after the flow's own
+  const bool hold = body_.frame != nullptr || layout_.find(FieldRole::Displacement) >= 0;
+  if (ic_ >= 0 && hold) {
+    mon_.cog = next;
+    next += 2;
+  }
+  const int d = layout_.find(FieldRole::Displacement);
+  if (d >= 0) {
+    mon_.displacementField = layout_.fields[d].offset;
+    mon_.displacement = next++;
+    const std::vector<std::string> names = derivedFields();
+    for (size_t k = 0; k < names.size(); ++k)
+      if (names[k] == "strain_norm") mon_.strainDerived = (int)k;
+    if (mon_.strainDerived >= 0) mon_.strain = next++;
+  }
+  mon_.wall.assign(bcs_.size(), -1);
+  for (size_t r = 0; r < bcs_.size() && hold; ++r)
+    if (bcs_[r].kind == BoundaryKind::Wall && boundaryRegion_[r]) mon_.wall[r] = next++;
+  if (body_.frame) mon_.moment = next++;
 }
 
 void MixtureFlow::initialState(const CellGeom &cell, double *U) const {
@@ -361,6 +394,17 @@ std::vector<Monitor> MixtureFlow::monitors() const {
     m.push_back({"max_" + phase_, Monitor::Max});
     m.push_back({"front_m", Monitor::Max});
   }
+  // The cargo of a hold: its centre of gravity (a uniform density: of its volume), its largest
+  // displacement and strain; the force of everything inside on each wall, and its moment about the roll axis.
+  if (mon_.cog >= 0) {
+    m.push_back({phase_ + "_cog_x_m", Monitor::Sum, false, 2});
+    m.push_back({phase_ + "_cog_y_m", Monitor::Sum, false, 2});
+  }
+  if (mon_.displacement >= 0) m.push_back({"max_displacement_m", Monitor::Max});
+  if (mon_.strain >= 0) m.push_back({"max_strain_norm", Monitor::Max});
+  for (size_t r = 0; r < mon_.wall.size(); ++r)
+    if (mon_.wall[r] >= 0) m.push_back({"normal_force_" + regions_[r] + "_N", Monitor::Sum, true});
+  if (mon_.moment >= 0) m.push_back({"heeling_moment_Nm", Monitor::Sum, true});
   return m;
 }
 
@@ -382,7 +426,8 @@ void MixtureFlow::cellDerived(const CellGeom &cell, const double *U, const doubl
   }
 }
 
-void MixtureFlow::cellMonitors(const CellGeom &cell, const double *U, double *v) const {
+void MixtureFlow::cellMonitors(const CellGeom &cell, const double *U, const double *Q, double time,
+                               double *v) const {
   // Physical quantities: the pore velocity and the fluid volume n V.
   const double n = porous_.active() ? porous_.at(cell).porosity : 1.0;
   const double pore = porous_.active() ? porous_.toInterstitial(n) : 1.0;
@@ -400,6 +445,38 @@ void MixtureFlow::cellMonitors(const CellGeom &cell, const double *U, double *v)
     const double h = std::pow(cell.volume, 1.0 / dim_);
     v[6] = (c >= 0.5 && body_.gravity.height(cell.x) - floor_ < 0.75 * h) ? cell.x[0] : -1e300;
   }
+  if (mon_.cog >= 0) {
+    v[mon_.cog] = c * n * cell.volume * cell.x[0];
+    v[mon_.cog + 1] = c * n * cell.volume * cell.x[1];
+  }
+  if (mon_.displacement >= 0) {
+    double u2 = 0;
+    for (int k = 0; k < dim_; ++k) u2 += U[mon_.displacementField + k] * U[mon_.displacementField + k];
+    v[mon_.displacement] = std::sqrt(u2);
+  }
+  if (mon_.strain >=
+      0) { // inside the cargo only: at its surface c_S v makes the strain spurious (thesis 6.3.2)
+    std::vector<double> derived(derivedFields().size());
+    cellDerived(cell, U, Q, time, derived.data());
+    v[mon_.strain] = c >= 0.5 ? derived[mon_.strainDerived] : 0.0;
+  }
+}
+
+void MixtureFlow::faceMonitors(const FaceGeom &f, const CellGeom &c, const double *UP, const double *QP,
+                               const double *G, const StepContext &ctx, double *v) const {
+  if (mon_.wall.empty() || mon_.wall[f.region] < 0) return;
+  // the wall's share of the discrete momentum balance: the face's stress flux and its pressure
+  double UB[kMaxComponents], F[kMaxComponents] = {0};
+  boundaryState(f, c, UP, G, ctx, UB);
+  boundaryFluxT<double>(f, c, UP, QP, G, ctx, F);
+  double force[3], normal = 0;
+  for (int k = 0; k < dim_; ++k) {
+    force[k] = F[iv_ + k] + UB[ip_] * f.n[k] * f.area;
+    normal += force[k] * f.n[k];
+  }
+  v[mon_.wall[f.region]] = normal;
+  if (mon_.moment >= 0)
+    v[mon_.moment] = (f.x[0] - rollCentre_[0]) * force[1] - (f.x[1] - rollCentre_[1]) * force[0];
 }
 
 } // namespace holdfast

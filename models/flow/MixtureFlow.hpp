@@ -61,7 +61,10 @@ public:
   void cellDerived(const CellGeom &cell, const double *U, const double *Q, double time,
                    double *out) const override;
   double cellCourant(const CellGeom &cell, const double *U, double dt) const override;
-  void cellMonitors(const CellGeom &cell, const double *U, double *values) const override;
+  void cellMonitors(const CellGeom &cell, const double *U, const double *Q, double time,
+                    double *values) const override;
+  void faceMonitors(const FaceGeom &f, const CellGeom &c, const double *U, const double *Q, const double *G,
+                    const StepContext &ctx, double *values) const override;
 
   template <class S>
   void faceDifferencesT(const FaceGeom &f, const CellGeom &cl, const CellGeom &cr, const S *UL, const S *UR,
@@ -129,6 +132,17 @@ private:
   double floor_ = 0;           // lowest height along gravity, for the surge-front monitor [m]
   double icLevel_ = -1e300;    // heavy phase below this height (-ic_<phase>_level) [m]
   std::vector<double> icHeap_; // h_max, s, x_c of a heap (6.12), or empty
+  // Monitors beyond the flow's own, for a hold (a rolling frame, or a soil with its displacement): their
+  // places in monitors(), -1 when absent.
+  struct HoldMonitors {
+    int cog = -1, displacement = -1, strain = -1, moment = -1;
+    int displacementField = -1, strainDerived = -1; // the displacement's offset; strain_norm in derivedFields
+    std::vector<int> wall;                          // per boundary region: its normal-force monitor
+  } mon_;
+  void setMonitors();
+  std::vector<std::string> regions_;
+  std::vector<int> boundaryRegion_; // per region: has boundary faces
+  double rollCentre_[2] = {0, 0};   // the axis of the heeling moment [m]
 };
 
 } // namespace holdfast

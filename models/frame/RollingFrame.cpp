@@ -7,7 +7,7 @@ namespace holdfast {
 
 PetscErrorCode CreateRollingFrame(MPI_Comm comm, const Layout &layout, const GravityPotential &gravity,
                                   std::unique_ptr<BodyPotential> *potential,
-                                  std::unique_ptr<FlowTerm> *coriolis) {
+                                  std::unique_ptr<FlowTerm> *coriolis, double rotationCentre[2]) {
   static const char *const forms[] = {"literal", "noninertial"};
   PetscReal amplitude = 0, period = 10, centre[2] = {0, 0};
   PetscInt form = (PetscInt)FrameForm::NonInertial, ncentre = 2;
@@ -54,6 +54,8 @@ PetscErrorCode CreateRollingFrame(MPI_Comm comm, const Layout &layout, const Gra
   force.gravity = -gravity.g[1];
   force.centre[0] = centre[0];
   force.centre[1] = centre[1];
+  rotationCentre[0] = centre[0];
+  rotationCentre[1] = centre[1];
   PrescribedRoll roll;
   roll.amplitude = amplitude * M_PI / 180;
   roll.period = period;

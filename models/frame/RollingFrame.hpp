@@ -8,9 +8,10 @@
 
 namespace holdfast {
 
-// Without -frame_roll_amplitude the hold stands still: *potential and *coriolis stay null.
+// Without -frame_roll_amplitude the hold stands still: *potential and *coriolis stay null. centre: the
+// rotation centre [m], the axis of the heeling moment.
 PetscErrorCode CreateRollingFrame(MPI_Comm comm, const Layout &layout, const GravityPotential &gravity,
                                   std::unique_ptr<BodyPotential> *potential,
-                                  std::unique_ptr<FlowTerm> *coriolis);
+                                  std::unique_ptr<FlowTerm> *coriolis, double centre[2]);
 
 } // namespace holdfast

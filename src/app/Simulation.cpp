@@ -415,30 +415,53 @@ PetscErrorCode Simulation::evaluateJacobian(double t, double dt, double shift, V
   return 0;
 }
 
-PetscErrorCode Simulation::monitorValues(Vec U, std::vector<double> *values) {
+PetscErrorCode Simulation::monitorValues(Vec U, double time, std::vector<double> *values) {
   const std::vector<holdfast::Monitor> mons = physics_->monitors();
   const size_t nm = mons.size();
-  std::vector<double> sum(nm, 0.0), mx(nm, -1e300), mn(nm, 1e300), cell(nm);
+  std::vector<double> sum(nm, 0.0), mx(nm, -1e300), mn(nm, 1e300), cell(nm), face(nm);
+  // the cells' gradients and the globals, from the ghosted state
+  Vec Ul;
+  PetscCall(DMGetLocalVector(mesh_.dm, &Ul));
+  PetscCall(DMGlobalToLocalBegin(mesh_.dm, U, INSERT_VALUES, Ul));
+  PetscCall(DMGlobalToLocalEnd(mesh_.dm, U, INSERT_VALUES, Ul));
+  const StepContext ctx{time, 1.0};
+  std::vector<double> G;
+  PetscCall(assembler_->globalValues(U, &G));
   const PetscScalar *u;
-  PetscCall(VecGetArrayRead(U, &u));
+  const double *Q = nullptr;
+  PetscCall(VecGetArrayRead(Ul, &u));
+  PetscCall(assembler_->cellGradients(u, ctx, &Q));
+  const int nq = assembler_->numGradientValues();
   for (PetscInt c = 0; c < mesh_.numCells; ++c) {
-    const PetscInt o = assembler_->ownedIndex(c);
-    if (o < 0) continue;
-    physics_->cellMonitors(mesh_.cells[c], &u[o], cell.data());
+    if (assembler_->ownedIndex(c) < 0) continue;
+    const double *uc = &u[assembler_->localIndex(c)];
+    physics_->cellMonitors(mesh_.cells[c], uc, &Q[(size_t)c * nq], time, cell.data());
     for (size_t m = 0; m < nm; ++m) {
+      if (mons[m].boundary) continue;
       sum[m] += cell[m];
       mx[m] = std::max(mx[m], cell[m]);
       mn[m] = std::min(mn[m], cell[m]);
     }
   }
-  PetscCall(VecRestoreArrayRead(U, &u));
+  bool anyBoundary = false;
+  for (const auto &m : mons) anyBoundary = anyBoundary || m.boundary;
+  for (const FaceGeom &f : mesh_.faces) {
+    if (!anyBoundary || f.right >= 0 || assembler_->ownedIndex(f.left) < 0) continue;
+    std::fill(face.begin(), face.end(), 0.0);
+    physics_->faceMonitors(f, mesh_.cells[f.left], &u[assembler_->localIndex(f.left)],
+                           &Q[(size_t)f.left * nq], G.data(), ctx, face.data());
+    for (size_t m = 0; m < nm; ++m)
+      if (mons[m].boundary) sum[m] += face[m];
+  }
+  PetscCall(VecRestoreArrayRead(Ul, &u));
+  PetscCall(DMRestoreLocalVector(mesh_.dm, &Ul));
   std::vector<double> gsum(nm), gmx(nm), gmn(nm);
   PetscCallMPI(MPI_Allreduce(sum.data(), gsum.data(), (int)nm, MPI_DOUBLE, MPI_SUM, comm_));
   PetscCallMPI(MPI_Allreduce(mx.data(), gmx.data(), (int)nm, MPI_DOUBLE, MPI_MAX, comm_));
   PetscCallMPI(MPI_Allreduce(mn.data(), gmn.data(), (int)nm, MPI_DOUBLE, MPI_MIN, comm_));
   values->resize(nm);
   for (size_t m = 0; m < nm; ++m)
-    (*values)[m] = mons[m].reduction == Monitor::Sum   ? gsum[m]
+    (*values)[m] = mons[m].reduction == Monitor::Sum ? gsum[m] / (mons[m].per >= 0 ? gsum[mons[m].per] : 1.0)
                    : mons[m].reduction == Monitor::Max ? gmx[m]
                                                        : gmn[m];
   return 0;
@@ -571,7 +594,7 @@ PetscErrorCode Simulation::Monitor(TS ts, PetscInt step, PetscReal time, Vec U, 
 PetscErrorCode Simulation::record(PetscInt step, double time, double dt, PetscInt newton, PetscInt krylov,
                                   PetscInt rejected, bool stopped, Vec U) {
   std::vector<double> mon, globals;
-  PetscCall(monitorValues(U, &mon));
+  PetscCall(monitorValues(U, time, &mon));
   PetscCall(assembler_->globalValues(U, &globals));
   const std::vector<holdfast::Monitor> names = physics_->monitors();
   PetscLogDouble now;

@@ -61,12 +61,12 @@ TEST(DamBreak, TwoRanksAgreeWithOne) {
                                      "-pc_factor_mat_solver_type mumps -snes_rtol 1e-10 -snes_atol 1e-10 ";
   auto par = test::Scene(opts + "-holdfast_output out/test_dambreak_np");
   std::vector<double> mpar;
-  par->monitorValues(par->solution(), &mpar);
+  par->monitorValues(par->solution(), 0.015, &mpar);
   int ok = 1;
   if (!rank) {
     auto ser = test::Scene(opts + "-holdfast_output out/test_dambreak_np1", true, PETSC_COMM_SELF);
     std::vector<double> mser;
-    ser->monitorValues(ser->solution(), &mser);
+    ser->monitorValues(ser->solution(), 0.015, &mser);
     const char *names[] = {"kinetic energy", "max speed", "water", "air", "min c", "max c", "front"};
     for (size_t m = 0; m < mser.size(); ++m) {
       const double rel = std::fabs(mpar[m] - mser[m]) / std::max(1e-12, std::fabs(mser[m]));

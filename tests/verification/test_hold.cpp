@@ -67,6 +67,16 @@ TEST(Hold, FlatCargoStaysAtRestWithItsWeightOnTheBottom) {
   const test::Table series = test::LoadTable(kOut + "/series.csv");
   const double v0 = series.rows.front()[series.column("soil_volume_m3")],
                v1 = series.rows.back()[series.column("soil_volume_m3")];
+  // the walls: the hoppers carry the same force, and the cargo no heeling moment (a symmetric mesh)
+  const auto &last = series.rows.back();
+  const double left = last[series.column("normal_force_hopper_left_N")],
+               right = last[series.column("normal_force_hopper_right_N")],
+               moment = last[series.column("heeling_moment_Nm")];
+  PetscPrintf(PETSC_COMM_WORLD, "hoppers %.6e and %.6e N/m (asymmetry %.2e), heeling moment %.3e N m/m\n",
+              left, right, std::fabs(left - right) / right, moment);
+  EXPECT_GT(left, 4e5); // about the mean depth 3.5 m of cargo on the 7.04 m hopper, 7e4 Pa x 7.04 m
+  EXPECT_LT(std::fabs(left - right) / right, 1e-8);   // measured 1e-9, the cargo's speed of round-off
+  EXPECT_LT(std::fabs(moment), 1e-8 * right * 16.13); // measured 4e-9 of a hopper force's moment
   PetscPrintf(PETSC_COMM_WORLD,
               "hold at rest: max cargo speed %.3e m/s, bottom pressure error %.3e of rho g h, cargo volume "
               "%.6f m^2 changed by %.3e\n",
