@@ -5,9 +5,9 @@
 // height h, 2 h in the topside block: every row's cells have their centroids at one height, so a cargo with
 // a flat surface has a discrete hydrostatic state at rest (on unstructured quads the smeared interface
 // drives air currents of m/s within 10 ms). Cells are trapezoids that lean with the hopper and topside
-// walls. E.g. gmsh -2 -setnumber h 0.12 hold.geo (L/270; the default h is L/135).
+// walls. E.g. gmsh -2 -setnumber h 0.12 hold.geo (L/270; the default h is L/68).
 If (!Exists(h))
-  h = 32.26 / 135;
+  h = 32.26 / 68;
 EndIf
 W = 32.26; H = 13.71; hopperW = 6.35; hopperH = 3.03; sideH = 6.30; topsideW = 4.45;
 Point(1) = {hopperW, 0, 0};

@@ -251,8 +251,7 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
   if (mms) m->terms_.push_back(ManufacturedSourceTerm::create(dim, &m->mms_));
   { // a rolling hold: its body force in the balanced differences, its Coriolis force in momentum
     std::unique_ptr<FlowTerm> coriolis;
-    PetscCall(
-        CreateRollingFrame(comm, m->layout_, m->body_.gravity, &m->body_.frame, &coriolis, m->rollCentre_));
+    PetscCall(CreateRollingFrame(comm, m->layout_, m->body_.gravity, &m->body_.frame, &coriolis, &m->roll_));
     if (coriolis) m->terms_.push_back(std::move(coriolis));
   }
 
@@ -324,7 +323,10 @@ void MixtureFlow::setMonitors() {
   mon_.wall.assign(bcs_.size(), -1);
   for (size_t r = 0; r < bcs_.size() && hold; ++r)
     if (bcs_[r].kind == BoundaryKind::Wall && boundaryRegion_[r]) mon_.wall[r] = next++;
-  if (body_.frame) mon_.moment = next++;
+  if (body_.frame) {
+    mon_.moment = next++;
+    mon_.angle = next++;
+  }
 }
 
 void MixtureFlow::initialState(const CellGeom &cell, double *U) const {
@@ -405,6 +407,7 @@ std::vector<Monitor> MixtureFlow::monitors() const {
   for (size_t r = 0; r < mon_.wall.size(); ++r)
     if (mon_.wall[r] >= 0) m.push_back({"normal_force_" + regions_[r] + "_N", Monitor::Sum, true});
   if (mon_.moment >= 0) m.push_back({"heeling_moment_Nm", Monitor::Sum, true});
+  if (mon_.angle >= 0) m.push_back({"roll_angle_deg", Monitor::Max});
   return m;
 }
 
@@ -454,8 +457,9 @@ void MixtureFlow::cellMonitors(const CellGeom &cell, const double *U, const doub
     for (int k = 0; k < dim_; ++k) u2 += U[mon_.displacementField + k] * U[mon_.displacementField + k];
     v[mon_.displacement] = std::sqrt(u2);
   }
-  if (mon_.strain >=
-      0) { // inside the cargo only: at its surface c_S v makes the strain spurious (thesis 6.3.2)
+  if (mon_.angle >= 0) v[mon_.angle] = roll_.roll.at(time).angle * 180 / M_PI;
+  // the strain inside the cargo only: at its surface c_S v makes it spurious (thesis 6.3.2)
+  if (mon_.strain >= 0) {
     std::vector<double> derived(derivedFields().size());
     cellDerived(cell, U, Q, time, derived.data());
     v[mon_.strain] = c >= 0.5 ? derived[mon_.strainDerived] : 0.0;
@@ -476,7 +480,7 @@ void MixtureFlow::faceMonitors(const FaceGeom &f, const CellGeom &c, const doubl
   }
   v[mon_.wall[f.region]] = normal;
   if (mon_.moment >= 0)
-    v[mon_.moment] = (f.x[0] - rollCentre_[0]) * force[1] - (f.x[1] - rollCentre_[1]) * force[0];
+    v[mon_.moment] = (f.x[0] - roll_.centre[0]) * force[1] - (f.x[1] - roll_.centre[1]) * force[0];
 }
 
 } // namespace holdfast

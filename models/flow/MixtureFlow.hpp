@@ -25,6 +25,7 @@
 #include "models/flow/PressureLevel.hpp"
 #include "models/flow/StressModel.hpp"
 #include "models/flow/UpwindWeight.hpp"
+#include "models/frame/RollingFrame.hpp"
 #include "models/porous/PorousMedium.hpp"
 #include <memory>
 #include <petscsys.h>
@@ -135,14 +136,14 @@ private:
   // Monitors beyond the flow's own, for a hold (a rolling frame, or a soil with its displacement): their
   // places in monitors(), -1 when absent.
   struct HoldMonitors {
-    int cog = -1, displacement = -1, strain = -1, moment = -1;
+    int cog = -1, displacement = -1, strain = -1, moment = -1, angle = -1;
     int displacementField = -1, strainDerived = -1; // the displacement's offset; strain_norm in derivedFields
     std::vector<int> wall;                          // per boundary region: its normal-force monitor
   } mon_;
   void setMonitors();
   std::vector<std::string> regions_;
   std::vector<int> boundaryRegion_; // per region: has boundary faces
-  double rollCentre_[2] = {0, 0};   // the axis of the heeling moment [m]
+  RollingFrameInfo roll_;           // the axis of the heeling moment, the roll angle
 };
 
 } // namespace holdfast

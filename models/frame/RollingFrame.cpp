@@ -7,7 +7,7 @@ namespace holdfast {
 
 PetscErrorCode CreateRollingFrame(MPI_Comm comm, const Layout &layout, const GravityPotential &gravity,
                                   std::unique_ptr<BodyPotential> *potential,
-                                  std::unique_ptr<FlowTerm> *coriolis, double rotationCentre[2]) {
+                                  std::unique_ptr<FlowTerm> *coriolis, RollingFrameInfo *info) {
   static const char *const forms[] = {"literal", "noninertial"};
   PetscReal amplitude = 0, period = 10, centre[2] = {0, 0};
   PetscInt form = (PetscInt)FrameForm::NonInertial, ncentre = 2;
@@ -54,12 +54,13 @@ PetscErrorCode CreateRollingFrame(MPI_Comm comm, const Layout &layout, const Gra
   force.gravity = -gravity.g[1];
   force.centre[0] = centre[0];
   force.centre[1] = centre[1];
-  rotationCentre[0] = centre[0];
-  rotationCentre[1] = centre[1];
   PrescribedRoll roll;
   roll.amplitude = amplitude * M_PI / 180;
   roll.period = period;
   *potential = std::make_unique<RollingFramePotential>(force, roll);
+  info->centre[0] = centre[0];
+  info->centre[1] = centre[1];
+  info->roll = roll;
   if (force.form == FrameForm::NonInertial && withCoriolis) *coriolis = CoriolisTerm::create(layout, roll);
   return 0;
 }

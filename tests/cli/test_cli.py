@@ -80,6 +80,21 @@ bad = [
     ("non-finite mesh rotation", ["-holdfast_mesh_rotation", "inf"], r"must be finite"),
     ("a box of zero cells", ["-dm_plex_box_faces", "0,4"], r"positive number of cells in every direction"),
     ("an empty box", ["-dm_plex_box_upper", "0,1"], r"must exceed -dm_plex_box_lower"),
+    ("a roll of 90 degrees", ["-holdfast_physics", "free-surface", "-frame_roll_amplitude", "90"],
+     r"-frame_roll_amplitude must lie in \(-90, 90\) \[deg\]"),
+    ("a roll period of zero", ["-holdfast_physics", "free-surface", "-frame_roll_amplitude", "5",
+                               "-frame_roll_period", "0"], r"-frame_roll_period must be positive"),
+    ("a roll centre of one number", ["-holdfast_physics", "free-surface", "-frame_roll_amplitude", "5",
+                                     "-frame_roll_centre", "1"], r"-frame_roll_centre needs 2 components"),
+    ("the Coriolis term in the literal form", ["-holdfast_physics", "free-surface", "-frame_roll_amplitude", "5",
+                                               "-frame_form", "literal", "-frame_coriolis", "1"],
+     r"literal form \(6.11\) has no Coriolis term"),
+    ("a rolling hold under sideways gravity", ["-holdfast_physics", "free-surface", "-frame_roll_amplitude", "5",
+                                               "-flow_gravity", "-9.81,0"], r"must point along -x2"),
+    ("a heap of two numbers", ["-holdfast_physics", "granular", "-ic_soil_heap", "4,0.1"],
+     r"-ic_soil_heap needs h_max,s,x_c"),
+    ("a heap of negative curvature", ["-holdfast_physics", "granular", "-ic_soil_heap", "4,-0.1,0.5"],
+     r"s >= 0"),
 ]
 for name, args, pattern in bad:
     out = "bad_" + re.sub(r"\W", "_", name)
@@ -94,7 +109,8 @@ check("-help lists holdfast options with units, only those of the scene's terms"
       and "-simple_relax_velocity" in text and "-vof_scheme" not in text and "-granular_mc" not in text, text)
 code, text = run(["-help", "-holdfast_physics", "free-surface"] + cavity)
 check("-help of a free-surface scene lists the fraction's options", code == 0 and "-vof_scheme" in text
-      and "-ic_water_level" in text and "-granular_mc" not in text, text)
+      and "-ic_water_level" in text and "-granular_mc" not in text and "-frame_roll_amplitude" in text
+      and "[deg]" in text, text)
 
 # A drifting initial state keeps every face flux away from the upwind switch.
 code, text = run(cavity + "-ic_velocity 0.1,0.05 -holdfast_dt 0.1 -holdfast_time_end 0.3 -pc_type lu "

@@ -1,0 +1,80 @@
+#!/usr/bin/python3
+"""Pictures of a rolling-hold run (cases/rolling-hold): the cargo and its strain at up to six snapshots
+(hold.png), and from series.csv the roll angle, the normal force on the right hopper, the heeling moment
+of the cargo about the roll axis and its centre of gravity over time (hold_forces.png).
+usage: plot_hold.py OUTPUT_DIR [--times 1,8,15,...]"""
+import argparse
+import csv
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.colors import LinearSegmentedColormap  # noqa: E402
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "lib"))
+import cells as cellsio  # noqa: E402
+
+# the hold of cases/rolling-hold/hold.geo
+OUTLINE = np.array([[6.35, 0], [25.91, 0], [32.26, 3.03], [32.26, 9.33], [27.81, 13.71], [4.45, 13.71],
+                    [0, 9.33], [0, 3.03], [6.35, 0]])
+
+CARGO = LinearSegmentedColormap.from_list("cargo", ["#dbe9f6", "#8c5a2b"])  # air to ore
+
+ap = argparse.ArgumentParser()
+ap.add_argument("out")
+ap.add_argument("--times", default="", help="snapshot times to show [s], default: six spread over the run")
+a = ap.parse_args()
+
+snaps = [cellsio.load(f) for f in cellsio.snapshots(a.out)]
+if not snaps:
+    raise SystemExit(f"plot_hold: no snapshots in {a.out}")
+if a.times:
+    wanted = [float(t) for t in a.times.split(",")]
+    snaps = [min(snaps, key=lambda s: abs(s[0] - t)) for t in wanted]
+else:
+    snaps = [snaps[i] for i in np.unique(np.linspace(0, len(snaps) - 1, min(6, len(snaps))).round().astype(int))]
+n = len(snaps)
+fig, axes = plt.subplots(2, n, figsize=(2.6 * n, 3.4), squeeze=False)
+strain_max = max(1e-6, max(np.percentile(c["strain_norm"][c["soil"] > 0.5], 99) for _, c in snaps
+                           if "strain_norm" in c and np.any(c["soil"] > 0.5)) if "strain_norm" in snaps[0][1] else 1)
+for k, (t, c) in enumerate(snaps):
+    top, bottom = axes[0, k], axes[1, k]
+    top.tricontourf(c["x"], c["y"], np.clip(c["soil"], 0, 1), levels=np.linspace(-1e-6, 1 + 1e-6, 11), cmap=CARGO)
+    top.tricontour(c["x"], c["y"], c["soil"], levels=[0.5], colors="k", linewidths=0.6)
+    top.set_title(f"t = {t:.1f} s", fontsize=8)
+    if "strain_norm" in c:
+        s = np.where(c["soil"] > 0.5, c["strain_norm"], np.nan)
+        ok = np.isfinite(s)
+        bottom.tricontourf(c["x"][ok], c["y"][ok], s[ok], levels=np.linspace(0, strain_max, 11), cmap="viridis",
+                           extend="max")
+        bottom.tricontour(c["x"], c["y"], c["soil"], levels=[0.5], colors="w", linewidths=0.6)
+    for ax in (top, bottom):
+        ax.plot(OUTLINE[:, 0], OUTLINE[:, 1], "k-", lw=0.6)
+        ax.set_aspect("equal")
+        ax.set_xticks([])
+        ax.set_yticks([])
+axes[0, 0].set_ylabel("cargo fraction", fontsize=8)
+axes[1, 0].set_ylabel(f"strain norm (0-{strain_max:.2g})", fontsize=8)
+fig.tight_layout()
+fig.savefig(os.path.join(a.out, "hold.png"), dpi=110)
+
+rows = list(csv.DictReader(open(os.path.join(a.out, "series.csv"))))
+col = lambda name: np.array([float(r[name]) for r in rows]) if name in rows[0] else None  # noqa: E731
+t = col("time_s")
+panels = [("roll_angle_deg", "roll angle [deg]", 1), ("normal_force_hopper_right_N", "right hopper force [kN/m]", 1e-3),
+          ("heeling_moment_Nm", "heeling moment [kN m/m]", 1e-3), ("soil_cog_x_m", "cargo centre x [m]", 1)]
+panels = [p for p in panels if col(p[0]) is not None]
+fig, axes = plt.subplots(len(panels), 1, figsize=(5.5, 1.6 * len(panels)), sharex=True, squeeze=False)
+for ax, (name, label, scale) in zip(axes[:, 0], panels):
+    ax.plot(t[1:], col(name)[1:] * scale, lw=1)
+    ax.set_ylabel(label, fontsize=8)
+    ax.grid(alpha=0.3)
+    ax.tick_params(labelsize=7)
+axes[-1, 0].set_xlabel("t [s]")
+fig.tight_layout()
+fig.savefig(os.path.join(a.out, "hold_forces.png"), dpi=110)
+print(f"plots: {a.out}/hold.png, {a.out}/hold_forces.png")
