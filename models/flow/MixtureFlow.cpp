@@ -315,9 +315,14 @@ void MixtureFlow::setMonitors() {
   if (d >= 0) {
     mon_.displacementField = layout_.fields[d].offset;
     mon_.displacement = next++;
-    const std::vector<std::string> names = derivedFields();
-    for (size_t k = 0; k < names.size(); ++k)
-      if (names[k] == "strain_norm") mon_.strainDerived = (int)k;
+    for (size_t t = 0; t < terms_.size() && mon_.strainDerived < 0; ++t) { // the term that writes it
+      const std::vector<std::string> names = terms_[t]->derivedFields();
+      for (size_t k = 0; k < names.size(); ++k)
+        if (names[k] == "strain_norm" && names.size() <= kMaxTermDerived) {
+          mon_.strainTerm = (int)t;
+          mon_.strainDerived = (int)k;
+        }
+    }
     if (mon_.strainDerived >= 0) mon_.strain = next++;
   }
   mon_.wall.assign(bcs_.size(), -1);
@@ -460,8 +465,8 @@ void MixtureFlow::cellMonitors(const CellGeom &cell, const double *U, const doub
   if (mon_.angle >= 0) v[mon_.angle] = roll_.roll.at(time).angle * 180 / M_PI;
   // the strain inside the cargo only: at its surface c_S v makes it spurious (thesis 6.3.2)
   if (mon_.strain >= 0) {
-    std::vector<double> derived(derivedFields().size());
-    cellDerived(cell, U, Q, time, derived.data());
+    double derived[kMaxTermDerived];
+    if (c >= 0.5) terms_[mon_.strainTerm]->cellDerived(U, Q, derived);
     v[mon_.strain] = c >= 0.5 ? derived[mon_.strainDerived] : 0.0;
   }
 }

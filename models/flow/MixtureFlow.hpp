@@ -137,10 +137,12 @@ private:
   // places in monitors(), -1 when absent.
   struct HoldMonitors {
     int cog = -1, displacement = -1, strain = -1, moment = -1, angle = -1;
-    int displacementField = -1, strainDerived = -1; // the displacement's offset; strain_norm in derivedFields
-    std::vector<int> wall;                          // per boundary region: its normal-force monitor
+    int displacementField = -1;              // the displacement's offset
+    int strainTerm = -1, strainDerived = -1; // the term writing strain_norm, and its place among its fields
+    std::vector<int> wall;                   // per boundary region: its normal-force monitor
   } mon_;
   void setMonitors();
+  static constexpr size_t kMaxTermDerived = 16; // derived fields of one term, for the strain monitor
   std::vector<std::string> regions_;
   std::vector<int> boundaryRegion_; // per region: has boundary faces
   RollingFrameInfo roll_;           // the axis of the heeling moment, the roll angle
