@@ -305,7 +305,7 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
 }
 
 void MixtureFlow::setMonitors() {
-  int next = ic_ >= 0 ? 7 : 2; // after the flow's own
+  int next = (int)flowMonitors().size();
   const bool hold = body_.frame != nullptr || layout_.find(FieldRole::Displacement) >= 0;
   if (ic_ >= 0 && hold) {
     mon_.cog = next;
@@ -392,7 +392,7 @@ double MixtureFlow::cellCourant(const CellGeom &cell, const double *U, double dt
   return pore * std::sqrt(u2) * dt * 0.5 * cell.sumArea / cell.volume;
 }
 
-std::vector<Monitor> MixtureFlow::monitors() const {
+std::vector<Monitor> MixtureFlow::flowMonitors() const {
   std::vector<Monitor> m = {{"kinetic_energy_J", Monitor::Sum}, {"max_speed_m_s", Monitor::Max}};
   if (ic_ >= 0) {
     m.push_back({phase_ + "_volume_m3", Monitor::Sum});
@@ -401,11 +401,17 @@ std::vector<Monitor> MixtureFlow::monitors() const {
     m.push_back({"max_" + phase_, Monitor::Max});
     m.push_back({"front_m", Monitor::Max});
   }
+  return m;
+}
+
+std::vector<Monitor> MixtureFlow::monitors() const {
+  std::vector<Monitor> m = flowMonitors();
   // The cargo of a hold: its centre of gravity (a uniform density: of its volume), its largest
   // displacement and strain; the force of everything inside on each wall, and its moment about the roll axis.
   if (mon_.cog >= 0) {
-    m.push_back({phase_ + "_cog_x_m", Monitor::Sum, false, 2});
-    m.push_back({phase_ + "_cog_y_m", Monitor::Sum, false, 2});
+    const int volume = 2; // phase_ + "_volume_m3" in flowMonitors
+    m.push_back({phase_ + "_cog_x_m", Monitor::Sum, false, volume});
+    m.push_back({phase_ + "_cog_y_m", Monitor::Sum, false, volume});
   }
   if (mon_.displacement >= 0) m.push_back({"max_displacement_m", Monitor::Max});
   if (mon_.strain >= 0) m.push_back({"max_strain_norm", Monitor::Max});

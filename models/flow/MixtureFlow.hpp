@@ -142,6 +142,7 @@ private:
     std::vector<int> wall;                   // per boundary region: its normal-force monitor
   } mon_;
   void setMonitors();
+  std::vector<Monitor> flowMonitors() const;    // energy, speed, the fraction's volumes and bounds, the front
   static constexpr size_t kMaxTermDerived = 16; // derived fields of one term, for the strain monitor
   std::vector<std::string> regions_;
   std::vector<int> boundaryRegion_; // per region: has boundary faces
