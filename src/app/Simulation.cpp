@@ -460,8 +460,10 @@ PetscErrorCode Simulation::monitorValues(Vec U, double time, std::vector<double>
   PetscCallMPI(MPI_Allreduce(mx.data(), gmx.data(), (int)nm, MPI_DOUBLE, MPI_MAX, comm_));
   PetscCallMPI(MPI_Allreduce(mn.data(), gmn.data(), (int)nm, MPI_DOUBLE, MPI_MIN, comm_));
   values->resize(nm);
+  // a mean over nothing (the centre of gravity of an empty phase) is written as 0, never as NaN
+  auto mean = [&](size_t m) { return gsum[mons[m].per] != 0 ? gsum[m] / gsum[mons[m].per] : 0.0; };
   for (size_t m = 0; m < nm; ++m)
-    (*values)[m] = mons[m].reduction == Monitor::Sum ? gsum[m] / (mons[m].per >= 0 ? gsum[mons[m].per] : 1.0)
+    (*values)[m] = mons[m].reduction == Monitor::Sum   ? (mons[m].per >= 0 ? mean(m) : gsum[m])
                    : mons[m].reduction == Monitor::Max ? gmx[m]
                                                        : gmn[m];
   return 0;
