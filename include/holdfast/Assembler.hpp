@@ -67,6 +67,9 @@ private:
   std::vector<double> G_;
   std::vector<PetscInt> ownedCells_; // the owned cells in order: the rows of the global-coupling blocks
   std::vector<PetscInt> ownedOrder_; // per local cell, its place in ownedCells_ (-1: not owned)
+  // per owned cell, the cells its part of the global rows depends on (sorted), and where that part starts
+  std::vector<std::vector<PetscInt>> globalStencil_;
+  std::vector<size_t> globalStencilOffset_;
   size_t globalCoupling_ = 0;        // where in rowBlock_ the global-coupling values start
   std::vector<PetscInt> localIndex_, ownedIndex_;
   std::vector<std::vector<PetscInt>> neighbours_; // per cell, the other cell of each interior face
@@ -77,7 +80,8 @@ private:
   std::vector<size_t> dQOffset_;
   std::vector<std::vector<PetscInt>> stencil_; // per owned cell: the cells its equations depend on, sorted
   // per owned cell: its Jacobian rows over its stencil; then, with global unknowns, per owned cell the
-  // columns of the globals in its rows (nc x ng), per owned cell its columns in the global rows (ng x nc),
+  // columns of the globals in its rows (nc x ng), per owned cell its columns in the global rows (ng x its
+  // global stencil's unknowns),
   // and this rank's part of the global rows' own columns (ng x ng): the values of the COO pattern
   std::vector<double> rowBlock_;
   std::vector<size_t> rowOffset_;

@@ -37,9 +37,10 @@ struct StepContext {
 // the cells' unknowns, so that a body force of a global (the roll angle of a hull) reaches the balanced
 // differences, the gradients and the fluxes; the cells see their rates Gdot too (an angular
 // acceleration). cellGlobalResidual and boundaryGlobalResidual give a cell's and a boundary face's part
-// of each global equation, which the assembler sums over the mesh (a boundary face's part reads its cell's
-// state and the globals, not gradients), and globalResidual the part that is no sum (a hull's own
-// equation of motion), added once.
+// of each global equation, which the assembler sums over the mesh (a cell's part reads its state and the
+// globals; a boundary face's part its cell's state and gradients, as a boundary flux does, so that it may
+// integrate the wall's traction), and globalResidual the part that is no sum (a hull's own equation of
+// motion), added once.
 #define HOLDFAST_PHYSICS_KERNELS(S, SPEC)                                                                    \
   virtual void faceDifferences(const FaceGeom &, const CellGeom &, const CellGeom &, const S *UL,            \
                                const S *UR, const S *G, const StepContext &, S *delta) const SPEC;           \
@@ -53,8 +54,8 @@ struct StepContext {
                             const S *Gdot, const StepContext &, S *R) const SPEC;                            \
   virtual void cellGlobalResidual(const CellGeom &, const S *U, const S *G, const StepContext &, S *RG)      \
       const SPEC;                                                                                            \
-  virtual void boundaryGlobalResidual(const FaceGeom &, const CellGeom &, const S *UP, const S *G,           \
-                                      const StepContext &, S *RG) const SPEC;                                \
+  virtual void boundaryGlobalResidual(const FaceGeom &, const CellGeom &, const S *UP, const S *QP,          \
+                                      const S *G, const StepContext &, S *RG) const SPEC;                    \
   virtual void globalResidual(const S *G, const S *Gdot, const StepContext &, S *RG) const SPEC;             \
   virtual void pinResidual(const CellGeom &, const S *U, const StepContext &, S *R) const SPEC;
 
@@ -85,8 +86,8 @@ public:
   // over the mesh, or (Monitor::boundary) a value per boundary face, summed, such as the force on a wall.
   // Each writes the entries of its own monitors.
   virtual std::vector<Monitor> monitors() const { return {}; }
-  virtual void cellMonitors(const CellGeom &, const double * /*U*/, const double * /*Q*/, double /*time*/,
-                            double *) const {}
+  virtual void cellMonitors(const CellGeom &, const double * /*U*/, const double * /*Q*/,
+                            const double * /*G*/, double /*time*/, double *) const {}
   virtual void faceMonitors(const FaceGeom &, const CellGeom &, const double * /*U*/, const double * /*Q*/,
                             const double * /*G*/, const StepContext &, double *) const {}
   // Derived cell quantities written with each snapshot (e.g. strains), computed from a cell's state and
@@ -108,8 +109,8 @@ public:
   template <class S>
   void cellGlobalResidualT(const CellGeom &, const S *, const S *, const StepContext &, S *) const {}
   template <class S>
-  void boundaryGlobalResidualT(const FaceGeom &, const CellGeom &, const S *, const S *, const StepContext &,
-                               S *) const {}
+  void boundaryGlobalResidualT(const FaceGeom &, const CellGeom &, const S *, const S *, const S *,
+                               const StepContext &, S *) const {}
   template <class S> void globalResidualT(const S *, const S *, const StepContext &, S *) const {}
   template <class S> void pinResidualT(const CellGeom &, const S *, const StepContext &, S *) const {}
 
@@ -138,9 +139,9 @@ public:
       const override {                                                                                       \
     self().template cellGlobalResidualT<S>(c, U, G, ctx, RG);                                                \
   }                                                                                                          \
-  void boundaryGlobalResidual(const FaceGeom &f, const CellGeom &c, const S *UP, const S *G,                 \
+  void boundaryGlobalResidual(const FaceGeom &f, const CellGeom &c, const S *UP, const S *QP, const S *G,    \
                               const StepContext &ctx, S *RG) const override {                                \
-    self().template boundaryGlobalResidualT<S>(f, c, UP, G, ctx, RG);                                        \
+    self().template boundaryGlobalResidualT<S>(f, c, UP, QP, G, ctx, RG);                                    \
   }                                                                                                          \
   void globalResidual(const S *G, const S *Gdot, const StepContext &ctx, S *RG) const override {             \
     self().template globalResidualT<S>(G, Gdot, ctx, RG);                                                    \

@@ -3,7 +3,8 @@
 // (convection and stress, transient and the balanced pressure-gravity force), porous resistance, a
 // manufactured source, the Eulerian displacement, the elliptic solid velocity, the mean pressure level.
 // A term gives the boundary values of its fields, face fluxes and cell residuals, and (when it owns a
-// global unknown) its parts of the global rows. It reads fields through the offsets it found by role or
+// global unknown) its parts of the global rows: a boundary face's part sees the face as the fluxes did
+// and their sum F, so that it can integrate the wall's force. It reads fields through the offsets it found by role or
 // name when it was created, and sees what the flow and the earlier terms computed at a face (the cells'
 // materials, the volume flux, the donor weight, the face fraction) in a FlowFace.
 //
@@ -68,8 +69,7 @@ template <class S> struct FlowCell {
   virtual void faceFlux(FlowFace<S> &, S *F) const SPEC;                                                     \
   virtual void cellResidual(const FlowCell<S> &, S *R) const SPEC;                                           \
   virtual void cellGlobalResidual(const FlowCell<S> &, S *RG) const SPEC;                                    \
-  virtual void boundaryGlobalResidual(const FaceGeom &, const BoundaryCondition &, const S *UP, const S *UB, \
-                                      const S *G, const StepContext &, S *RG) const SPEC;                    \
+  virtual void boundaryGlobalResidual(const FlowFace<S> &, const S *F, S *RG) const SPEC;                   \
   virtual void globalResidual(const S *G, const S *Gdot, const StepContext &, S *RG) const SPEC;
 
 class FlowTerm {
@@ -91,6 +91,8 @@ public:
   // Does this term's face flux need the gradient of quantity q, if q is one of its fields' components?
   virtual bool faceReadsGradient(int) const { return true; }
   virtual void cellDerived(const double *, const double *, double *) const {}
+  // The initial values of the global unknowns the term owns.
+  virtual void initialGlobals(double *) const {}
   HOLDFAST_FLOW_TERM_KERNELS(double, = 0)
   HOLDFAST_FLOW_TERM_KERNELS(ADReal, = 0)
   HOLDFAST_FLOW_TERM_KERNELS(ADRealWide, = 0)
@@ -123,9 +125,7 @@ public:
   template <class S> void faceFluxT(FlowFace<S> &, S *) const {}
   template <class S> void cellResidualT(const FlowCell<S> &, S *) const {}
   template <class S> void cellGlobalResidualT(const FlowCell<S> &, S *) const {}
-  template <class S>
-  void boundaryGlobalResidualT(const FaceGeom &, const BoundaryCondition &, const S *, const S *, const S *,
-                               const StepContext &, S *) const {}
+  template <class S> void boundaryGlobalResidualT(const FlowFace<S> &, const S *, S *) const {}
   template <class S> void globalResidualT(const S *, const S *, const StepContext &, S *) const {}
 #define HOLDFAST_FLOW_TERM_FORWARD(S)                                                                        \
   void boundaryValues(const FaceGeom &f, const BoundaryCondition &bc, const S *UP, S *UB) const override {   \
@@ -140,9 +140,8 @@ public:
   void cellGlobalResidual(const FlowCell<S> &cell, S *RG) const override {                                   \
     self().template cellGlobalResidualT<S>(cell, RG);                                                        \
   }                                                                                                          \
-  void boundaryGlobalResidual(const FaceGeom &f, const BoundaryCondition &bc, const S *UP, const S *UB,      \
-                              const S *G, const StepContext &ctx, S *RG) const override {                    \
-    self().template boundaryGlobalResidualT<S>(f, bc, UP, UB, G, ctx, RG);                                   \
+  void boundaryGlobalResidual(const FlowFace<S> &face, const S *F, S *RG) const override {                  \
+    self().template boundaryGlobalResidualT<S>(face, F, RG);                                                 \
   }                                                                                                          \
   void globalResidual(const S *G, const S *Gdot, const StepContext &ctx, S *RG) const override {             \
     self().template globalResidualT<S>(G, Gdot, ctx, RG);                                                    \

@@ -8,6 +8,7 @@
 #include "models/granular/DisplacementTerm.hpp"
 #include "models/granular/DruckerPragerStress.hpp"
 #include "models/granular/SolidVelocityTerm.hpp"
+#include "models/flow/WallForce.hpp"
 #include "models/frame/RollingFrame.hpp"
 #include "models/porous/PorousResistanceTerm.hpp"
 #include "models/vof/FractionTransport.hpp"
@@ -249,10 +250,27 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
   m->terms_.push_back(std::move(term));
   if (m->porous_.active()) m->terms_.push_back(PorousResistanceTerm::create(m->layout_, &m->porous_));
   if (mms) m->terms_.push_back(ManufacturedSourceTerm::create(dim, &m->mms_));
-  { // a rolling hold: its body force in the balanced differences, its Coriolis force in momentum
-    std::unique_ptr<FlowTerm> coriolis;
-    PetscCall(CreateRollingFrame(comm, m->layout_, m->body_.gravity, &m->body_.frame, &coriolis, &m->roll_));
-    if (coriolis) m->terms_.push_back(std::move(coriolis));
+  { // a rolling hold: its body force in the balanced differences, its Coriolis force in momentum, its hull
+    MixtureFlow *flow = m.get();
+    auto contents = [flow, &mesh, comm](const double *axis, HoldContents *hold) -> PetscErrorCode {
+      double local[4] = {0, 0, 0, 0}, global[4], U[kMaxComponents];
+      for (PetscInt c = 0; c < mesh.numCells; ++c) {
+        if (mesh.level[c]) continue;
+        const CellGeom &cell = mesh.cells[c];
+        flow->initialState(cell, U);
+        const double dm = flow->mix_.rho(flow->heavy(U)) * cell.volume, r[2] = {cell.x[0] - axis[0],
+                                                                               cell.x[1] - axis[1]};
+        local[0] += dm;
+        local[1] += dm * r[0];
+        local[2] += dm * r[1];
+        local[3] += dm * (r[0] * r[0] + r[1] * r[1]);
+      }
+      PetscCallMPI(MPI_Allreduce(local, global, 4, MPI_DOUBLE, MPI_SUM, comm));
+      *hold = {global[0], global[2] / global[0], global[1] / global[0], global[3]};
+      return 0;
+    };
+    PetscCall(CreateRollingFrame(comm, &m->layout_, m->body_.gravity, contents, &m->body_.frame, &m->terms_,
+                                 &m->roll_));
   }
 
   PetscCall(ReadBoundaryConditions(comm, regions, dim, m->mms_.active, &m->bcs_));
@@ -330,7 +348,8 @@ void MixtureFlow::setMonitors() {
     if (bcs_[r].kind == BoundaryKind::Wall && boundaryRegion_[r]) mon_.wall[r] = next++;
   if (body_.frame) {
     mon_.moment = next++;
-    mon_.angle = next++;
+    mon_.angle = next;
+    next += 2;
   }
 }
 
@@ -418,7 +437,10 @@ std::vector<Monitor> MixtureFlow::monitors() const {
   for (size_t r = 0; r < mon_.wall.size(); ++r)
     if (mon_.wall[r] >= 0) m.push_back({"normal_force_" + regions_[r] + "_N", Monitor::Sum, true});
   if (mon_.moment >= 0) m.push_back({"heeling_moment_Nm", Monitor::Sum, true});
-  if (mon_.angle >= 0) m.push_back({"roll_angle_deg", Monitor::Max});
+  if (mon_.angle >= 0) {
+    m.push_back({"roll_angle_deg", Monitor::Max});
+    m.push_back({"roll_rate_deg_s", Monitor::Max});
+  }
   return m;
 }
 
@@ -440,8 +462,8 @@ void MixtureFlow::cellDerived(const CellGeom &cell, const double *U, const doubl
   }
 }
 
-void MixtureFlow::cellMonitors(const CellGeom &cell, const double *U, const double *Q, double time,
-                               double *v) const {
+void MixtureFlow::cellMonitors(const CellGeom &cell, const double *U, const double *Q, const double *G,
+                               double time, double *v) const {
   // Physical quantities: the pore velocity and the fluid volume n V.
   const double n = porous_.active() ? porous_.at(cell).porosity : 1.0;
   const double pore = porous_.active() ? porous_.toInterstitial(n) : 1.0;
@@ -468,7 +490,11 @@ void MixtureFlow::cellMonitors(const CellGeom &cell, const double *U, const doub
     for (int k = 0; k < dim_; ++k) u2 += U[mon_.displacementField + k] * U[mon_.displacementField + k];
     v[mon_.displacement] = std::sqrt(u2);
   }
-  if (mon_.angle >= 0) v[mon_.angle] = roll_.roll.at(time).angle * 180 / M_PI;
+  if (mon_.angle >= 0) {
+    const RollState<double> roll = roll_.roll.at(G, time);
+    v[mon_.angle] = roll.angle * 180 / M_PI;
+    v[mon_.angle + 1] = roll.rate * 180 / M_PI;
+  }
   // the strain inside the cargo only: at its surface c_S v makes it spurious (thesis 6.3.2)
   if (mon_.strain >= 0) {
     double derived[kMaxTermDerived];
@@ -483,15 +509,13 @@ void MixtureFlow::faceMonitors(const FaceGeom &f, const CellGeom &c, const doubl
   // the wall's share of the discrete momentum balance: the face's stress flux and its pressure
   double UB[kMaxComponents], F[kMaxComponents] = {0};
   boundaryState(f, c, UP, G, ctx, UB);
+  const FlowFace<double> fc = face(f, c, c, UP, (const double *)UB, QP, QP, G, &bcs_[f.region], ctx);
   boundaryFluxT<double>(f, c, UP, QP, G, ctx, F);
   double force[3], normal = 0;
-  for (int k = 0; k < dim_; ++k) {
-    force[k] = F[iv_ + k] + UB[ip_] * f.n[k] * f.area;
-    normal += force[k] * f.n[k];
-  }
+  WallForce(fc, (const double *)F, iv_, ip_, dim_, force);
+  for (int k = 0; k < dim_; ++k) normal += force[k] * f.n[k];
   v[mon_.wall[f.region]] = normal;
-  if (mon_.moment >= 0)
-    v[mon_.moment] = (f.x[0] - roll_.centre[0]) * force[1] - (f.x[1] - roll_.centre[1]) * force[0];
+  if (mon_.moment >= 0) v[mon_.moment] = MomentAbout(roll_.centre, f.x, force);
 }
 
 } // namespace holdfast

@@ -62,8 +62,11 @@ public:
   void cellDerived(const CellGeom &cell, const double *U, const double *Q, double time,
                    double *out) const override;
   double cellCourant(const CellGeom &cell, const double *U, double dt) const override;
-  void cellMonitors(const CellGeom &cell, const double *U, const double *Q, double time,
+  void cellMonitors(const CellGeom &cell, const double *U, const double *Q, const double *G, double time,
                     double *values) const override;
+  void initialGlobals(double *G) const override {
+    for (const auto &t : terms_) t->initialGlobals(G);
+  }
   void faceMonitors(const FaceGeom &f, const CellGeom &c, const double *U, const double *Q, const double *G,
                     const StepContext &ctx, double *values) const override;
 
@@ -85,7 +88,7 @@ public:
   template <class S>
   void cellGlobalResidualT(const CellGeom &c, const S *U, const S *G, const StepContext &ctx, S *RG) const;
   template <class S>
-  void boundaryGlobalResidualT(const FaceGeom &f, const CellGeom &c, const S *UP, const S *G,
+  void boundaryGlobalResidualT(const FaceGeom &f, const CellGeom &c, const S *UP, const S *QP, const S *G,
                                const StepContext &ctx, S *RG) const;
   template <class S> void globalResidualT(const S *G, const S *Gdot, const StepContext &ctx, S *RG) const;
   template <class S> void pinResidualT(const CellGeom &c, const S *U, const StepContext &ctx, S *R) const;

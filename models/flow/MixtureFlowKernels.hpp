@@ -154,13 +154,15 @@ void MixtureFlow::cellGlobalResidualT(const CellGeom &c, const S *U, const S *G,
 }
 
 template <class S>
-void MixtureFlow::boundaryGlobalResidualT(const FaceGeom &f, const CellGeom &c, const S *UP, const S *G,
-                                          const StepContext &ctx, S *RG) const {
+void MixtureFlow::boundaryGlobalResidualT(const FaceGeom &f, const CellGeom &c, const S *UP, const S *QP,
+                                          const S *G, const StepContext &ctx, S *RG) const {
   if (boundaryGlobalTerms_.empty()) return;
-  S UB[kMaxComponents];
+  S UB[kMaxComponents], F[kMaxComponents];
+  for (S &v : F) v = 0.0;
   boundaryState(f, c, UP, G, ctx, UB);
-  for (const FlowTerm *t : boundaryGlobalTerms_)
-    t->boundaryGlobalResidual(f, bcs_[f.region], UP, UB, G, ctx, RG);
+  FlowFace<S> fc = face(f, c, c, UP, (const S *)UB, QP, QP, G, &bcs_[f.region], ctx);
+  for (const FlowTerm *t : faceTerms_) t->faceFlux(fc, F);
+  for (const FlowTerm *t : boundaryGlobalTerms_) t->boundaryGlobalResidual(fc, F, RG);
 }
 
 template <class S>

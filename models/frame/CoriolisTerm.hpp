@@ -10,14 +10,14 @@ namespace holdfast {
 
 class CoriolisTerm : public FlowTermT<CoriolisTerm> {
 public:
-  static std::unique_ptr<FlowTerm> create(const Layout &layout, const PrescribedRoll &roll) {
+  static std::unique_ptr<FlowTerm> create(const Layout &layout, const RollSource &roll) {
     auto t = std::make_unique<CoriolisTerm>();
     t->roll_ = roll;
     t->iv_ = layout.fields[layout.find(FieldRole::Velocity)].offset;
     return t;
   }
   template <class S> void cellResidualT(const FlowCell<S> &cell, S *) const {
-    const double w = roll_.at(cell.ctx.time).rate;
+    const S w = roll_.at(cell.G, cell.ctx.time).rate;
     const S *v = &cell.U[iv_];
     // the force -2 w e3 x v = 2 w (v2, -v1), with the minus sign of a source in the residual
     cell.force[0] -= 2.0 * w * cell.rho * v[1];
@@ -25,7 +25,7 @@ public:
   }
 
 private:
-  PrescribedRoll roll_;
+  RollSource roll_;
   int iv_ = 0; // offset of the velocity
 };
 

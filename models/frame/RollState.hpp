@@ -23,4 +23,17 @@ struct PrescribedRoll {
   }
 };
 
+// Where a hold's roll comes from: prescribed in time, or the hull's global unknowns (the angle and rate,
+// then the acceleration, from offset `hull` of the global block).
+struct RollSource {
+  PrescribedRoll prescribed;
+  int hull = -1; // offset of theta, omega, d omega/dt among the globals, -1: the prescribed roll
+
+  template <class S> RollState<S> at(const S *G, double t) const {
+    if (hull >= 0) return {G[hull], G[hull + 1], G[hull + 2]};
+    const RollState<double> r = prescribed.at(t);
+    return {S(r.angle), S(r.rate), S(r.acceleration)};
+  }
+};
+
 } // namespace holdfast

@@ -11,21 +11,20 @@ namespace holdfast {
 
 class RollingFramePotential : public BodyPotentialT<RollingFramePotential> {
 public:
-  RollingFramePotential(const RollingFrameForce &force, const PrescribedRoll &roll)
-      : force_(force), roll_(roll) {}
+  RollingFramePotential(const RollingFrameForce &force, const RollSource &roll) : force_(force), roll_(roll) {}
 
   template <class S>
-  S differenceT(const double *x, const double *d, const S *, const StepContext &ctx) const {
-    const RollState<double> r = roll_.at(ctx.time);
+  S differenceT(const double *x, const double *d, const S *G, const StepContext &ctx) const {
+    const RollState<S> r = roll_.at(G, ctx.time);
     const double mid[2] = {x[0] + 0.5 * d[0], x[1] + 0.5 * d[1]};
-    double b[2];
+    S b[2];
     force_.at(mid, r, b);
-    return S(-(b[0] * d[0] + (b[1] + force_.gravity) * d[1]));
+    return -(b[0] * d[0] + (b[1] + force_.gravity) * d[1]);
   }
 
 private:
   RollingFrameForce force_;
-  PrescribedRoll roll_;
+  RollSource roll_;
 };
 
 } // namespace holdfast

@@ -435,7 +435,7 @@ PetscErrorCode Simulation::monitorValues(Vec U, double time, std::vector<double>
   for (PetscInt c = 0; c < mesh_.numCells; ++c) {
     if (assembler_->ownedIndex(c) < 0) continue;
     const double *uc = &u[assembler_->localIndex(c)];
-    physics_->cellMonitors(mesh_.cells[c], uc, &Q[(size_t)c * nq], time, cell.data());
+    physics_->cellMonitors(mesh_.cells[c], uc, &Q[(size_t)c * nq], G.data(), time, cell.data());
     for (size_t m = 0; m < nm; ++m) {
       if (mons[m].boundary) continue;
       sum[m] += cell[m];

@@ -180,8 +180,26 @@ PetscErrorCode Assembler::setUp() {
     PetscCallMPI(MPI_Bcast(&goff, 1, MPIU_INT, 0, PetscObjectComm((PetscObject)dm)));
     gIndex_ = goff;
   }
+  // The columns of each owned cell's part of the global rows: the cell, and where a boundary face's part
+  // reads its gradients, its neighbours too.
+  std::vector<char> atBoundary(n, 0);
+  for (const FaceGeom &f : mesh_.faces)
+    if (f.right < 0) atBoundary[f.left] = 1;
+  globalStencil_.assign(ownedCells_.size(), {});
+  globalStencilOffset_.assign(ownedCells_.size() + 1, 0);
+  for (size_t o = 0; o < ownedCells_.size(); ++o) {
+    const PetscInt c = ownedCells_[o];
+    std::vector<PetscInt> &st = globalStencil_[o];
+    st.assign(1, c);
+    if (ng_ > 0 && atBoundary[c]) st.insert(st.end(), neighbours_[c].begin(), neighbours_[c].end());
+    std::sort(st.begin(), st.end());
+    st.erase(std::unique(st.begin(), st.end()), st.end());
+    globalStencilOffset_[o + 1] = globalStencilOffset_[o] + (size_t)ng_ * st.size() * nc_;
+  }
   globalCoupling_ = rowOffset_[n];
-  rowBlock_.assign(globalCoupling_ + 2 * ownedCells_.size() * nc_ * ng_ + (size_t)ng_ * ng_, 0.0);
+  rowBlock_.assign(globalCoupling_ + ownedCells_.size() * nc_ * ng_ + globalStencilOffset_.back() +
+                       (size_t)ng_ * ng_,
+                   0.0);
 
   // Gauge cell: the owned cell nearest the lower corner of the domain, the same on any rank count.
   pinCell_ = -1;
@@ -350,7 +368,8 @@ PetscErrorCode Assembler::residual(const StepContext &ctx, const PetscScalar *U,
     for (const FaceGeom &f : mesh_.faces) {
       if (f.right >= 0 || ownedIndex_[f.left] < 0) continue;
       std::fill(rg.begin(), rg.end(), 0.0);
-      phys_.boundaryGlobalResidual(f, mesh_.cells[f.left], cellState(U, f.left), G_.data(), ctx, rg.data());
+      phys_.boundaryGlobalResidual(f, mesh_.cells[f.left], cellState(U, f.left), &Q_[(size_t)f.left * qd],
+                                   G_.data(), ctx, rg.data());
       for (int k = 0; k < ng_; ++k) sum[k] += rg[k];
     }
     PetscCallMPI(MPI_Reduce(sum.data(), total.data(), ng_, MPI_DOUBLE, MPI_SUM, 0,
@@ -386,7 +405,13 @@ PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, con
   std::fill(rowBlock_.begin(), rowBlock_.end(), 0.0);
   // The global-coupling blocks, in the tail of rowBlock_ (see createMatrix).
   double *cellGlobal = &rowBlock_[globalCoupling_], *globalRow = cellGlobal + ownedCells_.size() * nc_ * ng_,
-         *globalGlobal = globalRow + ownedCells_.size() * ng_ * nc_;
+         *globalGlobal = globalRow + globalStencilOffset_.back();
+  // d(global row g)/d(unknown j of cell s), in the part of owned cell o's stencil
+  auto globalRowAt = [&](size_t o, int g, PetscInt s, int j) -> double & {
+    const std::vector<PetscInt> &st = globalStencil_[o];
+    const size_t p = std::lower_bound(st.begin(), st.end(), s) - st.begin();
+    return globalRow[globalStencilOffset_[o] + ((size_t)g * st.size() + p) * nc_ + j];
+  };
   Block blk;
   std::vector<AD> UL(nc_), UR(nc_), QL(qd), QR(qd), Fad(nc_), Udad(nc_), GA(ng_), GdA(ng_), RG(ng_);
   std::vector<int> pos;
@@ -499,16 +524,26 @@ PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, con
         for (int j = 0; j < nc_; ++j) blk.at(r, 0, j) += Fad[r].dx(j);
       addGlobalColumns(g0);
       chainGradients(L, nc_, fluxGradients_);
-      if (ng_ > 0 && ownL) { // this face's part of the global rows: its cell's unknowns and the globals
-        const int nv = nc_ + ng_;
-        for (int k = 0; k < nc_; ++k) UL[k] = AD(nv, k, uL[k]);
-        seedGlobals(nv, nc_);
+      if (ng_ > 0 && ownL) {
+        // This face's part of the global rows, seeded as its flux: its cell's unknowns, the gradients the
+        // flux reads (chained to the cell's neighbours and the globals), the globals.
         for (auto &r : RG) r = 0.0;
-        phys_.boundaryGlobalResidual(f, mesh_.cells[L], UL.data(), GA.data(), ctx, RG.data());
-        const size_t o = ownedOrder_[L];
+        phys_.boundaryGlobalResidual(f, mesh_.cells[L], UL.data(), QL.data(), GA.data(), ctx, RG.data());
+        const size_t o = ownedOrder_[L], ns = 1 + neighbours_[L].size();
+        const int nvc = (int)ns * nc_ + ng_;
+        const double *dq = &dQ_[dQOffset_[L]];
         for (int g = 0; g < ng_; ++g) {
-          for (int j = 0; j < nc_; ++j) globalRow[(o * ng_ + g) * nc_ + j] += RG[g].dx(j);
-          for (int l = 0; l < ng_; ++l) globalGlobal[g * ng_ + l] += RG[g].dx(nc_ + l);
+          for (int j = 0; j < nc_; ++j) globalRowAt(o, g, L, j) += RG[g].dx(j);
+          for (int l = 0; l < ng_; ++l) globalGlobal[g * ng_ + l] += RG[g].dx(g0 + l);
+          for (int e = 0; e < nq; ++e) {
+            const double a = RG[g].dx(nc_ + e);
+            if (a == 0.0) continue;
+            const double *row = &dq[(size_t)fluxGradients_[e] * nvc];
+            for (size_t s = 0; s < ns; ++s)
+              for (int j = 0; j < nc_; ++j)
+                globalRowAt(o, g, s ? neighbours_[L][s - 1] : L, j) += a * row[s * nc_ + j];
+            for (int k = 0; k < ng_; ++k) globalGlobal[g * ng_ + k] += a * row[ns * nc_ + k];
+          }
         }
       }
     }
@@ -544,7 +579,7 @@ PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, con
     for (auto &r : RG) r = 0.0;
     phys_.cellGlobalResidual(mesh_.cells[c], UL.data(), GA.data(), ctx, RG.data());
     for (int g = 0; g < ng_; ++g) {
-      for (int j = 0; j < nc_; ++j) globalRow[(o * ng_ + g) * nc_ + j] += RG[g].dx(j);
+      for (int j = 0; j < nc_; ++j) globalRowAt(o, g, c, j) += RG[g].dx(j);
       for (int l = 0; l < ng_; ++l) globalGlobal[g * ng_ + l] += RG[g].dx(nc_ + l);
     }
   }
@@ -611,13 +646,16 @@ PetscErrorCode Assembler::createMatrix(Mat *J) {
         Jc.push_back(gIndex_ + k);
       }
   }
-  for (PetscInt c : ownedCells_) { // the cell's columns in the global rows
-    for (int j = 0; j < nc_; ++j) cellDofs[j] = localIndex_[c] + j;
-    PetscCall(ISLocalToGlobalMappingApply(l2g, nc_, cellDofs.data(), cellDofs.data()));
+  for (size_t o = 0; o < ownedCells_.size(); ++o) { // the columns of the cell's part of the global rows
+    const std::vector<PetscInt> &st = globalStencil_[o];
+    std::vector<PetscInt> dofs(st.size() * nc_);
+    for (size_t s = 0; s < st.size(); ++s)
+      for (int j = 0; j < nc_; ++j) dofs[s * nc_ + j] = localIndex_[st[s]] + j;
+    PetscCall(ISLocalToGlobalMappingApply(l2g, (PetscInt)dofs.size(), dofs.data(), dofs.data()));
     for (int g = 0; g < ng_; ++g)
-      for (int j = 0; j < nc_; ++j) {
+      for (PetscInt d : dofs) {
         I.push_back(gIndex_ + g);
-        Jc.push_back(cellDofs[j]);
+        Jc.push_back(d);
       }
   }
   for (int g = 0; g < ng_; ++g) // each rank's part of the globals' own block; COO adds the parts

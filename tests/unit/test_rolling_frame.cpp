@@ -110,7 +110,7 @@ TEST(RollingFrame, CoriolisTermIsMinusRhoTimesTheCoriolisAccelerationOfAMovingPo
   Layout layout;
   layout.add("velocity", 2, FieldRole::Velocity);
   layout.add("pressure", 1, FieldRole::Pressure);
-  const auto term = CoriolisTerm::create(layout, roll);
+  const auto term = CoriolisTerm::create(layout, RollSource{roll});
   const RollingFrameForce f = Hold(FrameForm::NonInertial);
   std::mt19937 gen(63);
   std::uniform_real_distribution<double> uv(-2, 2), ut(0, 30), ux(0, 30);
@@ -155,7 +155,7 @@ TEST(RollingFrame, PotentialDifferenceIsTheWorkAlongTheSegment) {
   for (FrameForm form : {FrameForm::Literal, FrameForm::NonInertial}) {
     const RollingFrameForce f = Hold(form);
     const PrescribedRoll roll{10 * kDeg, 15};
-    const RollingFramePotential phi(f, roll);
+    const RollingFramePotential phi(f, RollSource{roll});
     std::mt19937 gen(64);
     std::uniform_real_distribution<double> ux(0, 32.26), ud(-0.5, 0.5), ut(0, 30);
     for (int i = 0; i < 200; ++i) {

@@ -62,8 +62,8 @@ const std::string kColumn =
 
 // A physics made to reach every path of the globals through the assembler: a scalar phi and two global
 // unknowns a that enter the face differences (so the gradients), the interior and boundary fluxes, the
-// cell residual (with their rates), and a sum over the cells, a sum over the boundary faces and a part of
-// their own (an ODE) in the global rows.
+// cell residual (with their rates), and a sum over the cells, a sum over the boundary faces (reading the
+// gradients, so their neighbours) and a part of their own (an ODE) in the global rows.
 // None of it is physics; each term is smooth and nonlinear, so a missing chain-rule path shows.
 class GlobalCoupling : public PhysicsT<GlobalCoupling> {
 public:
@@ -122,10 +122,10 @@ public:
     RG[1] += c.volume * (G[1] * G[0] * U[0] + G[1]);
   }
   template <class S>
-  void boundaryGlobalResidualT(const FaceGeom &f, const CellGeom &, const S *UP, const S *G,
+  void boundaryGlobalResidualT(const FaceGeom &f, const CellGeom &, const S *UP, const S *QP, const S *G,
                                const StepContext &, S *RG) const {
     RG[0] += f.area * UP[0] * G[1];
-    RG[1] += f.area * UP[0] * UP[0] * (1.0 + G[0]);
+    RG[1] += f.area * (UP[0] * UP[0] * (1.0 + G[0]) + 0.3 * QP[0] * QP[1] * G[1]);
   }
 
 private:
