@@ -7,8 +7,10 @@ namespace holdfast {
 // The defaults are the thesis' Jian Fu Star, loaded (Tab. 6.2, App. E): GM 5.0 m, k11 = 0.317 B with
 // B = 31.2 m, and the cargo's share of the displacement 43 840.182 t / 57 474.825 t. A 2D hold is one
 // metre of that ship: the displacement per metre is the hold's contents over that share, unless given.
-PetscErrorCode CreateHullRoll(MPI_Comm comm, Layout *layout, double gravity, const double *axis,
+PetscErrorCode CreateHullRoll(MPI_Comm comm, Layout *layout, const RollingFrameForce &force, bool coriolis,
                               const HoldContentsAbout &contents, std::unique_ptr<FlowTerm> *term, int *offset) {
+  static const char *const moments[] = {"contents", "walls"};
+  PetscInt moment = (PetscInt)HullMoment::Contents;
   PetscReal displacement = 0, cargoFraction = 43840.182 / 57474.825, gm = 5.0, radius = 0.317 * 31.2,
             dampingRatio = 0, waveMoment = 0, wavePeriod = 10, initial = 0;
   PetscBool displacementSet = PETSC_FALSE;
@@ -33,6 +35,11 @@ PetscErrorCode CreateHullRoll(MPI_Comm comm, Layout *layout, double gravity, con
                              NULL, waveMoment, &waveMoment, NULL));
   PetscCall(PetscOptionsReal("-hull_wave_period", "Period T_w of the wave roll moment [s]", NULL, wavePeriod,
                              &wavePeriod, NULL));
+  PetscCall(PetscOptionsEList("-hull_moment",
+                              "The hold's moment on the hull: contents (their balance of angular momentum: the "
+                              "body force's moment less the rate of their relative angular momentum) or walls "
+                              "(the integrated wall tractions)",
+                              NULL, moments, 2, moments[moment], &moment, NULL));
   PetscCall(PetscOptionsReal("-hull_roll_initial", "Initial roll angle, the hold's contents level in it [deg]",
                              NULL, initial, &initial, NULL));
   PetscOptionsEnd();
@@ -53,6 +60,7 @@ PetscErrorCode CreateHullRoll(MPI_Comm comm, Layout *layout, double gravity, con
              "-hull_wave_period must be positive [s], got %g", wavePeriod);
   PetscCheck(std::isfinite(initial) && std::fabs(initial) < 90, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-hull_roll_initial must lie in (-90, 90) [deg], got %g", initial);
+  const double gravity = force.gravity, *axis = force.centre;
   HoldContents hold;
   PetscCall(contents(axis, &hold));
   const double delta = displacementSet ? displacement : hold.mass / cargoFraction;
@@ -73,7 +81,7 @@ PetscErrorCode CreateHullRoll(MPI_Comm comm, Layout *layout, double gravity, con
   hull.scale = 1 / loaded;
   hull.centre[0] = axis[0];
   hull.centre[1] = axis[1];
-  *term = HullRollTerm::create(layout, hull, initial * M_PI / 180, offset);
+  *term = HullRollTerm::create(layout, hull, (HullMoment)moment, force, coriolis, initial * M_PI / 180, offset);
   PetscCall(PetscInfo(NULL,
                       "hull: Delta %g kg/m, hold %g kg/m at %g m from the axis, I %g (hold %g) kg m^2/m, K %g N m/m, "
                       "free roll of a rigid hold %g s\n",

@@ -70,7 +70,8 @@ PetscErrorCode CreateRollingFrame(MPI_Comm comm, Layout *layout, const GravityPo
   roll.prescribed.period = period;
   if (hull) {
     std::unique_ptr<FlowTerm> term;
-    PetscCall(CreateHullRoll(comm, layout, force.gravity, centre, contents, &term, &roll.hull));
+    const bool cellsFeelCoriolis = force.form == FrameForm::NonInertial && withCoriolis;
+    PetscCall(CreateHullRoll(comm, layout, force, cellsFeelCoriolis, contents, &term, &roll.hull));
     terms->push_back(std::move(term));
   }
   *potential = std::make_unique<RollingFramePotential>(force, roll);

@@ -5,6 +5,7 @@
 #include "models/flow/BodyForce.hpp"
 #include "models/flow/FlowTerm.hpp"
 #include "models/frame/HullRoll.hpp"
+#include "models/frame/RollingFrameForce.hpp"
 #include "models/frame/RollState.hpp"
 #include <functional>
 #include <memory>
@@ -29,7 +30,9 @@ PetscErrorCode CreateRollingFrame(MPI_Comm comm, Layout *layout, const GravityPo
                                   std::vector<std::unique_ptr<FlowTerm>> *terms, RollingFrameInfo *info);
 
 // Reads the -hull_* options: the hull's data per metre from the loaded ship's less the hold's contents.
-PetscErrorCode CreateHullRoll(MPI_Comm comm, Layout *layout, double gravity, const double *axis,
+// force: the frame's body force (its centre is the roll axis); coriolis: whether the cells feel the
+// Coriolis force.
+PetscErrorCode CreateHullRoll(MPI_Comm comm, Layout *layout, const RollingFrameForce &force, bool coriolis,
                               const HoldContentsAbout &contents, std::unique_ptr<FlowTerm> *term, int *offset);
 
 } // namespace holdfast

@@ -95,6 +95,18 @@ bad = [
      r"-ic_soil_heap needs h_max,s,x_c"),
     ("a heap of negative curvature", ["-holdfast_physics", "granular", "-ic_soil_heap", "4,-0.1,0.5"],
      r"s >= 0"),
+    ("a prescribed roll and the hull's", ["-holdfast_physics", "free-surface", "-hull_roll", "-frame_roll_amplitude",
+                                          "5"], r"give one of them"),
+    ("the hull in the literal frame", ["-holdfast_physics", "free-surface", "-hull_roll", "-frame_form", "literal"],
+     r"Use -frame_form noninertial"),
+    ("a hull of zero GM", ["-holdfast_physics", "free-surface", "-hull_roll", "-hull_gm", "0"],
+     r"-hull_gm must be positive \[m\]"),
+    ("a cargo fraction above one", ["-holdfast_physics", "free-surface", "-hull_roll", "-hull_cargo_fraction", "1.5"],
+     r"-hull_cargo_fraction must lie in \(0, 1\]"),
+    ("a hull lighter than its hold", ["-holdfast_physics", "free-surface", "-ic_water_level", "0.5", "-hull_roll",
+                                      "-hull_displacement", "100"], r"a hull needs a mass of its own"),
+    ("a hull of negative inertia", ["-holdfast_physics", "free-surface", "-ic_water_level", "0.5", "-hull_roll",
+                                    "-hull_radius_of_gyration", "0.01"], r"negative inertia"),
 ]
 for name, args, pattern in bad:
     out = "bad_" + re.sub(r"\W", "_", name)
@@ -111,6 +123,9 @@ code, text = run(["-help", "-holdfast_physics", "free-surface"] + cavity)
 check("-help of a free-surface scene lists the fraction's options", code == 0 and "-vof_scheme" in text
       and "-ic_water_level" in text and "-granular_mc" not in text and "-frame_roll_amplitude" in text
       and "[deg]" in text, text)
+code, text = run(["-help", "-holdfast_physics", "free-surface", "-hull_roll"] + cavity)
+check("-help with -hull_roll lists the hull's options with units", code == 0 and "-hull_gm" in text
+      and "-hull_wave_moment" in text and "[N m per m of ship]" in text and "-hull_moment" in text, text)
 
 # A drifting initial state keeps every face flux away from the upwind switch.
 code, text = run(cavity + "-ic_velocity 0.1,0.05 -holdfast_dt 0.1 -holdfast_time_end 0.3 -pc_type lu "

@@ -26,6 +26,49 @@ int FieldOffset(const Simulation &sim, const std::string &field) {
   return L.fields[f].offset;
 }
 
+double JacobianError(Simulation &sim) {
+  TS ts = sim.ts();
+  Vec U = sim.solution(), Udot, V, Up, Um, Udp, Udm, Fp, Fm, Jv;
+  PetscReal t, dt;
+  TSGetTime(ts, &t);
+  TSGetTimeStep(ts, &dt);
+  const double shift = 1.0 / dt, eps = 1e-7;
+  VecDuplicate(U, &Udot);
+  VecDuplicate(U, &V);
+  VecDuplicate(U, &Up);
+  VecDuplicate(U, &Um);
+  VecDuplicate(U, &Udp);
+  VecDuplicate(U, &Udm);
+  VecDuplicate(U, &Fp);
+  VecDuplicate(U, &Fm);
+  VecDuplicate(U, &Jv);
+  PetscRandom rnd;
+  PetscRandomCreate(PETSC_COMM_WORLD, &rnd);
+  PetscRandomSetSeed(rnd, 12345);
+  PetscRandomSeed(rnd);
+  VecSetRandom(V, rnd);
+  VecSetRandom(Udot, rnd);
+  PetscRandomDestroy(&rnd);
+  Mat J;
+  TSGetIJacobian(ts, &J, NULL, NULL, NULL);
+  Simulation::IJacobian(ts, t, U, Udot, shift, J, J, &sim);
+  MatMult(J, V, Jv);
+  VecWAXPY(Up, eps, V, U);
+  VecWAXPY(Um, -eps, V, U);
+  VecWAXPY(Udp, shift * eps, V, Udot);
+  VecWAXPY(Udm, -shift * eps, V, Udot);
+  sim.evaluateResidual(t, dt, Up, Udp, Fp);
+  sim.evaluateResidual(t, dt, Um, Udm, Fm);
+  VecAXPY(Fp, -1.0, Fm);
+  VecScale(Fp, 1.0 / (2 * eps));
+  PetscReal nJv, nDiff;
+  VecNorm(Jv, NORM_2, &nJv);
+  VecAXPY(Fp, -1.0, Jv);
+  VecNorm(Fp, NORM_2, &nDiff);
+  for (Vec *v : {&Udot, &V, &Up, &Um, &Udp, &Udm, &Fp, &Fm, &Jv}) VecDestroy(v);
+  return nDiff / nJv;
+}
+
 double Order(double coarse, double fine, double ratio) {
   return std::log(coarse / fine) / std::log(ratio);
 }

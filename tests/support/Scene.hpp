@@ -16,6 +16,10 @@ std::unique_ptr<Simulation> Scene(const std::string &options, bool run = true,
 // has no such field), so that tests read fields by name: u[ownedIndex(c) + FieldOffset(sim, "pressure")].
 int FieldOffset(const Simulation &sim, const std::string &field);
 
+// |J v - (F(U + eps v) - F(U - eps v)) / (2 eps)| / |J v| for a random direction v (and Udot + shift eps v),
+// at the scene's current state, time and step: how far the AD Jacobian is from the residual's derivative.
+double JacobianError(Simulation &sim);
+
 // Observed order of convergence from errors on meshes refined by `ratio`.
 double Order(double coarse, double fine, double ratio = 2.0);
 

@@ -6,6 +6,12 @@
 // rho g (h - y) + rho_air g (H - h), within S1's 1 % (measured 0.86 %: the arctan rule weighs the
 // interface row's c = 0.35 as 0.26 of the cargo's density, a row's deficit that shrinks with the mesh); and
 // the cargo's volume holds to 1e-8 (measured 7e-12).
+//
+// The hull whose roll is an unknown (ch. 6 digest scene S9, issue 14 scene 5a): a cargo made rigid (C =
+// 1 MPa) in the hull of the loaded Jian Fu Star rolls freely with the period 2 pi k / sqrt(g GM) of the
+// ship's own radius of gyration and GM, whatever the hold carries; and the hull's rows have the
+// residual's derivative in the AD Jacobian, in both forms of the hold's moment (with water in the hold:
+// the ore's regularised viscosity in a rolling hold is not differentiable to a difference quotient).
 #include "../support/Scene.hpp"
 #include <gtest/gtest.h>
 #include <cmath>
@@ -86,4 +92,53 @@ TEST(Hold, FlatCargoStaysAtRestWithItsWeightOnTheBottom) {
   EXPECT_LT(global[1] / global[2], 1e-2);
   EXPECT_LT(std::fabs(v1 - v0) / v0, 1e-8);
   EXPECT_EQ(series.rows.back()[series.column("step")], 40);
+}
+
+namespace {
+// The hold at L/34 with the hull: the flat ore (or a rigid one), heeled by theta0 at the start.
+std::string HullScene(const std::string &extra) {
+  return "-options_file " HOLDFAST_SOURCE_DIR "/cases/rolling-hold/hold.opts -dm_plex_filename " +
+         HoldMesh(32.26 / 34) + " -hull_roll -holdfast_output " + kOut + " -holdfast_output_interval 0 " + extra;
+}
+} // namespace
+
+TEST(Hull, RigidCargoRollsWithTheLoadedShipsPeriod) {
+  // k = 0.317 B (B = 31.2 m), GM = 5 m, the -hull_* defaults: T = 8.8731 s, the digest's 8.87 s.
+  const double k = 0.317 * 31.2, gm = 5.0, g = 9.81, exact = 2 * M_PI * k / std::sqrt(g * gm);
+  auto sim = test::Scene(HullScene("-granular_cohesion 1e6 -hull_roll_initial 2 -ts_type bdf -holdfast_dt 0.1 "
+                                   "-holdfast_time_end 9.5"));
+  const test::Table series = test::LoadTable(kOut + "/series.csv");
+  const size_t it = series.column("time_s"), ia = series.column("roll_angle_deg");
+  std::vector<double> crossings, peaks;
+  for (size_t r = 1; r < series.rows.size(); ++r) {
+    const double a0 = series.rows[r - 1][ia], a1 = series.rows[r][ia], t0 = series.rows[r - 1][it],
+                 t1 = series.rows[r][it];
+    if ((a0 > 0) != (a1 > 0)) crossings.push_back(t0 + (t1 - t0) * a0 / (a0 - a1));
+    if (r + 1 < series.rows.size() && std::fabs(a1) >= std::fabs(a0) &&
+        std::fabs(a1) >= std::fabs(series.rows[r + 1][ia]))
+      peaks.push_back(std::fabs(a1));
+  }
+  ASSERT_EQ(crossings.size(), 2u);
+  ASSERT_EQ(peaks.size(), 2u);
+  const double period = 2 * (crossings[1] - crossings[0]);
+  PetscPrintf(PETSC_COMM_WORLD, "rigid cargo: free roll period %.5f s against %.5f s (%.3e), peaks %.5f, %.5f deg\n",
+              period, exact, period / exact - 1, peaks[0], peaks[1]);
+  // BDF2's phase error at omega dt = 0.07 is most of the measured 0.16 %
+  EXPECT_LT(std::fabs(period / exact - 1), 3e-3);
+  EXPECT_GT(peaks[1], 0.995 * 2); // measured 1.9963 deg after one period: BDF2's damping, the cargo's creep
+}
+
+TEST(Hull, JacobianOfTheHullRows) {
+  // Water to 4.977 m, two steps after a heel of 5 degrees: it sloshes, the hull accelerates. Upwind
+  // fractions, as HRIC's switches are not differentiable; the Coriolis force on, so the contents' moment
+  // reads the velocity.
+  for (const char *moment : {"contents", "walls"}) {
+    auto sim = test::Scene(HullScene("-holdfast_physics free-surface -ic_water_level 4.977 -granular_displacement 0 "
+                                     "-vof_scheme upwind -hull_roll_initial 5 -holdfast_dt 0.1 -holdfast_time_end 0.2 "
+                                     "-hull_moment " +
+                                     std::string(moment)));
+    const double e = test::JacobianError(*sim);
+    PetscPrintf(PETSC_COMM_WORLD, "hull, %s moment: Jacobian error %g\n", moment, e);
+    EXPECT_LT(e, 1e-8) << moment; // measured 1e-9: round-off of the difference quotient
+  }
 }

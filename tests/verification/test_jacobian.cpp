@@ -9,49 +9,6 @@ using namespace holdfast;
 
 namespace {
 
-double DirectionalError(Simulation &sim) {
-  TS ts = sim.ts();
-  Vec U = sim.solution(), Udot, V, Up, Um, Udp, Udm, Fp, Fm, Jv;
-  PetscReal t, dt;
-  TSGetTime(ts, &t);
-  TSGetTimeStep(ts, &dt);
-  const double shift = 1.0 / dt, eps = 1e-7;
-  VecDuplicate(U, &Udot);
-  VecDuplicate(U, &V);
-  VecDuplicate(U, &Up);
-  VecDuplicate(U, &Um);
-  VecDuplicate(U, &Udp);
-  VecDuplicate(U, &Udm);
-  VecDuplicate(U, &Fp);
-  VecDuplicate(U, &Fm);
-  VecDuplicate(U, &Jv);
-  PetscRandom rnd;
-  PetscRandomCreate(PETSC_COMM_WORLD, &rnd);
-  PetscRandomSetSeed(rnd, 12345);
-  PetscRandomSeed(rnd);
-  VecSetRandom(V, rnd);
-  VecSetRandom(Udot, rnd);
-  PetscRandomDestroy(&rnd);
-  Mat J;
-  TSGetIJacobian(ts, &J, NULL, NULL, NULL);
-  Simulation::IJacobian(ts, t, U, Udot, shift, J, J, &sim);
-  MatMult(J, V, Jv);
-  VecWAXPY(Up, eps, V, U);
-  VecWAXPY(Um, -eps, V, U);
-  VecWAXPY(Udp, shift * eps, V, Udot);
-  VecWAXPY(Udm, -shift * eps, V, Udot);
-  sim.evaluateResidual(t, dt, Up, Udp, Fp);
-  sim.evaluateResidual(t, dt, Um, Udm, Fm);
-  VecAXPY(Fp, -1.0, Fm);
-  VecScale(Fp, 1.0 / (2 * eps));
-  PetscReal nJv, nDiff;
-  VecNorm(Jv, NORM_2, &nJv);
-  VecAXPY(Fp, -1.0, Jv);
-  VecNorm(Fp, NORM_2, &nDiff);
-  for (Vec *v : {&Udot, &V, &Up, &Um, &Udp, &Udm, &Fp, &Fm, &Jv}) VecDestroy(v);
-  return nDiff / nJv;
-}
-
 const std::string kCavity =
     "-dm_plex_box_faces 12,10 -flow_density 1 -flow_viscosity 0.01 -bc_top_velocity 1,0 "
     "-holdfast_dt 0.2 -holdfast_time_end 0.6 -holdfast_output out/test_jacobian -pc_type lu ";
@@ -146,7 +103,7 @@ TEST(Jacobian, GlobalsInEveryKernel) {
   sim->assembler().globalValues(sim->solution(), &G);
   ASSERT_EQ(G.size(), 2u);
   EXPECT_EQ(G[0], 0.7); // initialGlobals reached the state
-  const double e = DirectionalError(*sim);
+  const double e = test::JacobianError(*sim);
   PetscPrintf(PETSC_COMM_WORLD, "globals in every kernel: relative error %g\n", e);
   EXPECT_LT(e, 1e-7);
 }
@@ -154,13 +111,13 @@ TEST(Jacobian, GlobalsInEveryKernel) {
 TEST(Jacobian, CavityEveryConvectionScheme) {
   for (const char *scheme : {"uds", "cds", "blend", "quick"}) {
     auto sim = test::Scene(kCavity + "-flow_convection " + scheme);
-    EXPECT_LT(DirectionalError(*sim), 1e-7) << scheme;
+    EXPECT_LT(test::JacobianError(*sim), 1e-7) << scheme;
   }
 }
 
 TEST(Jacobian, CavityDistortedMesh) {
   auto sim = test::Scene(kCavity + "-holdfast_mesh_distortion 0.25 -flow_convection quick");
-  EXPECT_LT(DirectionalError(*sim), 1e-7);
+  EXPECT_LT(test::JacobianError(*sim), 1e-7);
 }
 
 TEST(Jacobian, FreeSurfaceUpwindAndHric) {
@@ -169,7 +126,7 @@ TEST(Jacobian, FreeSurfaceUpwindAndHric) {
   // keeps every face flux away from the switches.
   for (const char *scheme : {"upwind", "hric"}) {
     auto sim = test::Scene(kColumn + "-vof_scheme " + scheme);
-    const double e = DirectionalError(*sim);
+    const double e = test::JacobianError(*sim);
     PetscPrintf(PETSC_COMM_WORLD, "free surface, %s: relative error %g\n", scheme, e);
     // Upwind is exact to round-off. HRIC is not differentiable in cells of exactly uniform fraction
     // (c_A = c_U: every branch gives the same value but a different slope); there AD takes the
@@ -184,7 +141,7 @@ TEST(Jacobian, PressureOutletAndInlet) {
                          "1 -flow_viscosity 0.02 "
                          "-bc_left_type inlet -bc_left_velocity 1,0 -bc_right_type outlet -holdfast_dt 0.1 "
                          "-holdfast_time_end 0.3 -holdfast_output out/test_jacobian -pc_type lu");
-  EXPECT_LT(DirectionalError(*sim), 1e-7);
+  EXPECT_LT(test::JacobianError(*sim), 1e-7);
 }
 
 TEST(Jacobian, PorousFormulations) {
@@ -194,7 +151,7 @@ TEST(Jacobian, PorousFormulations) {
     auto sim = test::Scene(kCavity + "-flow_convection cds -porous_formulation " + form +
                            " -porous_zone0_box 0.3,0.7,0.2,0.6 -porous_zone0_porosity 0.4"
                            " -porous_zone0_linear 2 -porous_zone0_quadratic 5 -porous_smoothing 0.1");
-    const double e = DirectionalError(*sim);
+    const double e = test::JacobianError(*sim);
     PetscPrintf(PETSC_COMM_WORLD, "porous %s: relative error %g\n", form, e);
     EXPECT_LT(e, 1e-7) << form;
   }
@@ -222,7 +179,7 @@ TEST(Jacobian, GranularSoil) {
                     "-bc_right_type outlet -holdfast_dt 1e-4 -holdfast_time_end 3e-4 -holdfast_output "
                     "out/test_jacobian -pc_type lu -pc_factor_mat_solver_type mumps " +
                     std::string(regime));
-    const double e = DirectionalError(*sim);
+    const double e = test::JacobianError(*sim);
     PetscPrintf(PETSC_COMM_WORLD, "granular %s: relative error %g\n", regime, e);
     EXPECT_LT(e, 1e-6) << regime;
   }
@@ -242,7 +199,7 @@ TEST(Jacobian, GranularSoil3DWithEllipticSolidVelocity) {
                   "-granular_strain_rate_floor 1e-2 -granular_displacement -granular_displacement_velocity "
                   "elliptic -granular_displacement_form advective");
   EXPECT_EQ(sim->physics().layout().components, 11);
-  const double e = DirectionalError(*sim);
+  const double e = test::JacobianError(*sim);
   PetscPrintf(PETSC_COMM_WORLD, "granular 3D, elliptic solid velocity: relative error %g\n", e);
   EXPECT_LT(e, 1e-6);
 }
@@ -252,7 +209,7 @@ TEST(Jacobian, MeanPressureLevelGlobalRowAndColumn) {
   for (const std::string &scene : {kCavity + "-flow_convection quick", kColumn + "-vof_scheme upwind"}) {
     auto sim = test::Scene(scene + " -flow_pressure_level mean -pc_factor_mat_solver_type mumps");
     EXPECT_EQ(sim->physics().layout().globals, 1);
-    const double e = DirectionalError(*sim);
+    const double e = test::JacobianError(*sim);
     PetscPrintf(PETSC_COMM_WORLD, "mean pressure level: relative error %g\n", e);
     EXPECT_LT(e, 1e-7);
   }
