@@ -23,6 +23,9 @@ public:
   PetscErrorCode jacobian(const StepContext &ctx, PetscReal shift, const PetscScalar *U,
                           const PetscScalar *Udot, Mat J);
   PetscErrorCode createMatrix(Mat *J);
+  // Leaves the cells' and the globals' couplings out of the Jacobian (a partitioned iteration: each Newton
+  // step moves the cells with the globals frozen and the globals with the cells frozen).
+  void decoupleGlobals(bool decouple) { decoupleGlobals_ = decouple; }
 
   // Reconstructed gradients of every cell of a local state (nq*dim per cell, as the kernels' Q).
   PetscErrorCode cellGradients(const PetscScalar *U, const StepContext &ctx, const double **Q) {
@@ -63,6 +66,7 @@ private:
   // (-1 elsewhere), global index gIndex_ everywhere; their values and rates G_ (2 ng_), broadcast at each
   // evaluation.
   int ng_ = 0;
+  bool decoupleGlobals_ = false;
   PetscInt gLocal_ = -1, gOwned_ = -1, gIndex_ = -1;
   std::vector<double> G_;
   std::vector<PetscInt> ownedCells_; // the owned cells in order: the rows of the global-coupling blocks

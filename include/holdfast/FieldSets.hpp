@@ -20,6 +20,8 @@ public:
   PetscErrorCode create(DM dm, const Layout &layout);
   // Every entry of the field in v.
   PetscErrorCode set(Vec v, int field, PetscScalar value) const;
+  // Every entry of the field in v times factor.
+  PetscErrorCode scale(Vec v, int field, PetscScalar factor) const;
   // Changes Y so that X - Y (hence X - lambda Y for every lambda in (0, 1]) lies in every bounded field's
   // bounds; changed tells whether any entry moved.
   PetscErrorCode boundStep(Vec X, Vec Y, PetscBool *changed) const;

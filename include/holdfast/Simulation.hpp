@@ -72,6 +72,7 @@ private:
   static PetscErrorCode PostStep(TS);
   static PetscErrorCode NextStep(TS, Simulation *sim);
   static PetscErrorCode ProjectIntoBounds(SNESLineSearch, Vec, Vec, PetscBool *, void *);
+  static PetscErrorCode PartitionedStep(SNESLineSearch, Vec, Vec, PetscBool *, void *);
 
   MPI_Comm comm_ = MPI_COMM_NULL;
   RunOptions opt_;
@@ -88,6 +89,7 @@ private:
   std::vector<std::pair<int, double>> snapshots_; // (index, time) of the snapshots written
   double nextOutput_ = 0, wallStart_ = 0, lastWall_ = 0;
   double operatorStep_ = 0; // StepContext::fixedOperatorStep of the TS callbacks (0: the step)
+  double globalsRelaxation_ = 1; // partitioned coupling: the share of their Newton step the globals take
   PetscInt lastNewton_ = 0, lastKrylov_ = 0, rejected_ = 0;
   Checkpoint checkpoint_;
   StepPredictor predictor_;              // the first Newton iterate of a step (-holdfast_predictor)

@@ -287,8 +287,10 @@ PetscErrorCode Simulation::setUpSolver() {
   PetscCall(TSAdaptSetType(adapt, TSADAPTNONE));
   PetscCall(TSSetFromOptions(ts_));
   PetscCall(excludeAlgebraicFromErrorTest());
-  const char *drivers[] = {"monolithic", "simple"}, *predictors[] = {"none", "linear"};
-  PetscInt driver = 0, predictor = 1;
+  const char *drivers[] = {"monolithic", "simple"}, *predictors[] = {"none", "linear"},
+             *couplings[] = {"monolithic", "partitioned"};
+  PetscInt driver = 0, predictor = 1, coupling = 0;
+  PetscReal relaxation = 0.025;
   PetscOptionsBegin(comm_, NULL, "Driver", "holdfast");
   PetscCall(PetscOptionsEList("-holdfast_driver",
                               "Nonlinear solver of each step: monolithic Newton-Krylov, or segregated SIMPLE",
@@ -298,7 +300,26 @@ PetscErrorCode Simulation::setUpSolver() {
       "First iterate of a step (implicit Euler, Crank-Nicolson): the last state, or its linear "
       "extrapolation from the last two",
       NULL, predictors, 2, predictors[predictor], &predictor, NULL));
+  PetscCall(PetscOptionsEList(
+      "-holdfast_globals_coupling",
+      "The global unknowns (a hull's roll) and the cells: one Newton system, or partitioned (each Newton "
+      "iterate moves the cells with the globals frozen and the globals, under-relaxed, with the cells "
+      "frozen; the iteration converges to the same solution where it converges)",
+      NULL, couplings, 2, couplings[coupling], &coupling, NULL));
+  PetscCall(PetscOptionsReal("-holdfast_globals_relaxation",
+                             "Partitioned coupling: the share of their step the globals take in each iterate "
+                             "(the thesis' 0.025) [-]",
+                             NULL, relaxation, &relaxation, NULL));
   PetscOptionsEnd();
+  const bool partitioned = coupling == 1;
+  PetscCheck(!partitioned || physics_->layout().globals > 0, comm_, PETSC_ERR_ARG_INCOMP,
+             "-holdfast_globals_coupling partitioned: this scene has no global unknowns");
+  PetscCheck(!partitioned || (std::isfinite(relaxation) && relaxation > 0 && relaxation <= 1), comm_,
+             PETSC_ERR_ARG_OUTOFRANGE, "-holdfast_globals_relaxation must lie in (0, 1], got %g", relaxation);
+  PetscCheck(!partitioned || (driver == 0 && !opt_.ida), comm_, PETSC_ERR_SUP,
+             "-holdfast_globals_coupling partitioned: for the monolithic driver with PETSc TS");
+  assembler_->decoupleGlobals(partitioned);
+  globalsRelaxation_ = partitioned ? relaxation : 1.0;
   auto simple = std::make_unique<SimpleSolver>(physics_->layout());
   PetscCall(simple->readOptions(comm_)); // checked and listed in -help whichever driver runs
   if (driver == 1) {
@@ -306,12 +327,12 @@ PetscErrorCode Simulation::setUpSolver() {
     PetscCall(TSGetSNES(ts_, &snes));
     PetscCall(simple->attach(snes));
     simple_ = std::move(simple);
-  } else if (physics_->layout().anyBounded()) {
+  } else if (physics_->layout().anyBounded() || partitioned) {
     SNES snes;
     SNESLineSearch ls;
     PetscCall(TSGetSNES(ts_, &snes));
     PetscCall(SNESGetLineSearch(snes, &ls));
-    PetscCall(SNESLineSearchSetPreCheck(ls, ProjectIntoBounds, this));
+    PetscCall(SNESLineSearchSetPreCheck(ls, partitioned ? PartitionedStep : ProjectIntoBounds, this));
   }
   // Where Newton's unknown is the state at the end of the step; BDF2 extrapolates its own history, and
   // TSTHETA's midpoint form solves for the state inside the step.
@@ -351,6 +372,18 @@ PetscErrorCode Simulation::excludeAlgebraicFromErrorTest() {
 // the physical bounds of the bounded components.
 PetscErrorCode Simulation::ProjectIntoBounds(SNESLineSearch, Vec X, Vec Y, PetscBool *changed, void *ctx) {
   PetscCall(static_cast<Simulation *>(ctx)->fieldSets_.boundStep(X, Y, changed));
+  return 0;
+}
+
+// A partitioned iterate: the globals take their share of the step (their Newton step with the cells
+// frozen), then the bounds.
+PetscErrorCode Simulation::PartitionedStep(SNESLineSearch ls, Vec X, Vec Y, PetscBool *changed, void *ctx) {
+  auto *sim = static_cast<Simulation *>(ctx);
+  const Layout &L = sim->physics_->layout();
+  for (size_t f = 0; f < L.fields.size(); ++f)
+    if (L.fields[f].global()) PetscCall(sim->fieldSets_.scale(Y, (int)f, sim->globalsRelaxation_));
+  PetscCall(ProjectIntoBounds(ls, X, Y, changed, ctx));
+  *changed = PETSC_TRUE;
   return 0;
 }
 

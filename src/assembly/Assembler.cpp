@@ -605,6 +605,7 @@ PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, con
     std::fill(cellGlobal + (o * nc_ + ip) * ng_, cellGlobal + (o * nc_ + ip + 1) * ng_, 0.0);
     for (int j = 0; j < nc_; ++j) row[p * nc_ + j] = Fad[ip].dx(j);
   }
+  if (decoupleGlobals_) std::fill(cellGlobal, globalGlobal, 0.0);
   // The row blocks are laid out in the matrix's COO order: one copy, no searches.
   PetscCall(PetscLogEventBegin(kInsert, 0, 0, 0, 0));
   PetscCall(MatSetValuesCOO(J, rowBlock_.data(), INSERT_VALUES));

@@ -27,6 +27,14 @@ PetscErrorCode FieldSets::set(Vec v, int field, PetscScalar value) const {
   return 0;
 }
 
+PetscErrorCode FieldSets::scale(Vec v, int field, PetscScalar factor) const {
+  Vec sub;
+  PetscCall(VecGetSubVector(v, is_[field], &sub));
+  PetscCall(VecScale(sub, factor));
+  PetscCall(VecRestoreSubVector(v, is_[field], &sub));
+  return 0;
+}
+
 PetscErrorCode FieldSets::boundStep(Vec X, Vec Y, PetscBool *changed) const {
   *changed = PETSC_FALSE;
   for (size_t f = 0; f < is_.size(); ++f) {

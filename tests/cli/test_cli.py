@@ -105,6 +105,11 @@ bad = [
      r"-hull_cargo_fraction must lie in \(0, 1\]"),
     ("a hull lighter than its hold", ["-holdfast_physics", "free-surface", "-ic_water_level", "0.5", "-hull_roll",
                                       "-hull_displacement", "100"], r"a hull needs a mass of its own"),
+    ("a partitioned coupling without globals", ["-holdfast_globals_coupling", "partitioned"],
+     r"this scene has no global unknowns"),
+    ("a relaxation above one", ["-holdfast_physics", "free-surface", "-hull_roll", "-holdfast_globals_coupling",
+                                "partitioned", "-holdfast_globals_relaxation", "2"],
+     r"-holdfast_globals_relaxation must lie in \(0, 1\]"),
     ("a hull of negative inertia", ["-holdfast_physics", "free-surface", "-ic_water_level", "0.5", "-hull_roll",
                                     "-hull_radius_of_gyration", "0.01"], r"negative inertia"),
 ]

@@ -142,3 +142,26 @@ TEST(Hull, JacobianOfTheHullRows) {
     EXPECT_LT(e, 1e-8) << moment; // measured 1e-9: round-off of the difference quotient
   }
 }
+
+TEST(Hull, PartitionedCouplingConvergesToTheMonolithicSolution) {
+  // The rigid cargo's free roll, three steps: the hull's angle after each coupling, monolithic and
+  // partitioned (the globals under-relaxed by 0.4; each Newton iterate moves the cargo with the hull frozen
+  // and the hull with the cargo frozen), to the same SNES tolerance.
+  double angle[2];
+  int iterations[2];
+  for (int p = 0; p < 2; ++p) {
+    auto sim = test::Scene(HullScene("-granular_cohesion 1e6 -hull_roll_initial 2 -holdfast_dt 0.1 "
+                                     "-holdfast_time_end 0.3 -snes_max_it 200 -snes_rtol 1e-10 " +
+                                     std::string(p ? "-holdfast_globals_coupling partitioned "
+                                                     "-holdfast_globals_relaxation 0.4"
+                                                   : "")));
+    const test::Table series = test::LoadTable(kOut + "/series.csv");
+    angle[p] = series.rows.back()[series.column("roll_angle_deg")];
+    iterations[p] = 0;
+    for (const auto &row : series.rows) iterations[p] += (int)row[series.column("newton_its")];
+  }
+  PetscPrintf(PETSC_COMM_WORLD, "roll angle at 0.3 s: monolithic %.9f deg (%d iterations), partitioned %.9f deg (%d)\n",
+              angle[0], iterations[0], angle[1], iterations[1]);
+  EXPECT_NEAR(angle[1], angle[0], 1e-6); // measured 3e-7 deg
+  EXPECT_GT(iterations[1], 2 * iterations[0]); // measured 57 against 23 iterations
+}

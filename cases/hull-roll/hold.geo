@@ -1,0 +1,1 @@
+../rolling-hold/hold.geo
