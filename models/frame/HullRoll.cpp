@@ -12,7 +12,7 @@ PetscErrorCode CreateHullRoll(MPI_Comm comm, Layout *layout, const RollingFrameF
   static const char *const moments[] = {"contents", "walls"};
   PetscInt moment = (PetscInt)HullMoment::Contents;
   PetscReal displacement = 0, cargoFraction = 43840.182 / 57474.825, gm = 5.0, radius = 0.317 * 31.2,
-            dampingRatio = 0, waveMoment = 0, wavePeriod = 10, initial = 0;
+            dampingRatio = 0, heelingMoment = 0, waveMoment = 0, wavePeriod = 10, initial = 0;
   PetscBool displacementSet = PETSC_FALSE;
   PetscOptionsBegin(comm, NULL, "Hull roll (thesis 6.4, one degree of freedom per metre of ship)", "holdfast");
   PetscCall(PetscOptionsReal("-hull_displacement",
@@ -30,6 +30,9 @@ PetscErrorCode CreateHullRoll(MPI_Comm comm, Layout *layout, const RollingFrameF
   PetscCall(PetscOptionsReal("-hull_damping_ratio",
                              "Linear roll damping as a fraction of the loaded ship's critical damping [-]", NULL,
                              dampingRatio, &dampingRatio, NULL));
+  PetscCall(PetscOptionsReal("-hull_heeling_moment", "A steady heeling moment M_h (wind, a shifted load) "
+                             "[N m per m of ship]",
+                             NULL, heelingMoment, &heelingMoment, NULL));
   PetscCall(PetscOptionsReal("-hull_wave_moment", "Amplitude M_w of the wave roll moment M_w sin(2 pi t / T_w) "
                              "[N m per m of ship]",
                              NULL, waveMoment, &waveMoment, NULL));
@@ -55,7 +58,8 @@ PetscErrorCode CreateHullRoll(MPI_Comm comm, Layout *layout, const RollingFrameF
              "-hull_radius_of_gyration must be positive [m], got %g", radius);
   PetscCheck(std::isfinite(dampingRatio) && dampingRatio >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-hull_damping_ratio must not be negative, got %g", dampingRatio);
-  PetscCheck(std::isfinite(waveMoment), comm, PETSC_ERR_ARG_OUTOFRANGE, "-hull_wave_moment must be finite");
+  PetscCheck(std::isfinite(waveMoment) && std::isfinite(heelingMoment), comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-hull_wave_moment and -hull_heeling_moment must be finite");
   PetscCheck(std::isfinite(wavePeriod) && wavePeriod > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-hull_wave_period must be positive [s], got %g", wavePeriod);
   PetscCheck(std::isfinite(initial) && std::fabs(initial) < 90, comm, PETSC_ERR_ARG_OUTOFRANGE,
@@ -76,6 +80,7 @@ PetscErrorCode CreateHullRoll(MPI_Comm comm, Layout *layout, const RollingFrameF
              radius, hold.inertia, loaded);
   hull.restoring = gravity * (delta * gm + hold.mass * hold.height);
   hull.damping = 2 * dampingRatio * std::sqrt(gravity * delta * gm * loaded);
+  hull.heelingMoment = heelingMoment;
   hull.waveMoment = waveMoment;
   hull.wavePeriod = wavePeriod;
   hull.scale = 1 / loaded;

@@ -11,7 +11,10 @@
 // 1 MPa) in the hull of the loaded Jian Fu Star rolls freely with the period 2 pi k / sqrt(g GM) of the
 // ship's own radius of gyration and GM, whatever the hold carries; and the hull's rows have the
 // residual's derivative in the AD Jacobian, in both forms of the hold's moment (with water in the hold:
-// the ore's regularised viscosity in a rolling hold is not differentiable to a difference quotient).
+// the ore's regularised viscosity in a rolling hold is not differentiable to a difference quotient). A
+// slack water tank under a steady heeling moment heels by the angle of the ship's GM less the free
+// surface's correction (issue 14 scene 5b); the partitioned coupling converges to the monolithic solution
+// (5c).
 #include "../support/Scene.hpp"
 #include <gtest/gtest.h>
 #include <cmath>
@@ -45,7 +48,7 @@ std::string HoldMesh(double h) {
 TEST(Hold, FlatCargoStaysAtRestWithItsWeightOnTheBottom) {
   const double rho = 2050, rhoAir = 1.2, g = 9.81, h = 4.977, H = 13.71;
   auto sim =
-      test::Scene("-options_file " HOLDFAST_SOURCE_DIR "/cases/rolling-hold/scene.opts -dm_plex_filename " +
+      test::Scene("-options_file " HOLDFAST_SOURCE_DIR "/cases/rolling-hold/hold.opts -dm_plex_filename " +
                   HoldMesh(32.26 / 68) +
                   " -frame_roll_amplitude 0 -holdfast_dt 0.05 -holdfast_time_end 2 -holdfast_output " + kOut +
                   " -holdfast_output_interval 0 -snes_atol 1e-11");
@@ -164,4 +167,31 @@ TEST(Hull, PartitionedCouplingConvergesToTheMonolithicSolution) {
               angle[0], iterations[0], angle[1], iterations[1]);
   EXPECT_NEAR(angle[1], angle[0], 1e-6); // measured 3e-7 deg
   EXPECT_GT(iterations[1], 2 * iterations[0]); // measured 57 against 23 iterations
+}
+
+TEST(Hull, SlackTankHeelsWithTheFreeSurfaceCorrection) {
+  // A 10 x 4 m tank, water 2 m deep (20 t/m), in a hull of 60 t/m with GM 4 m under M_h = 26 827 N m/m.
+  // The free surface stays level as the hull heels: its water's centre of gravity moves by i tan(theta)/A,
+  // i = b^3/12, and the ship heels to asin(M_h / (g (Delta GM - rho_w i))) = 1.0002 deg, where GM alone
+  // gives 0.65 deg. Viscous water (100 Pa s) and critical roll damping settle the slosh; the static
+  // answer does not depend on them.
+  const double delta = 6e4, gm = 4, rho = 1000, b = 10, g = 9.81, M = 26827, i = b * b * b / 12;
+  const double exact = std::asin(M / (g * (delta * gm - rho * i))) * 180 / M_PI;
+  auto sim = test::Scene("-holdfast_physics free-surface -dm_plex_box_faces 40,16 -dm_plex_box_upper 10,4 "
+                         "-ic_water_level 2 -vof_viscosity_water 100 -frame_roll_centre 5,4 -hull_roll "
+                         "-hull_displacement 6e4 -hull_gm 4 -hull_radius_of_gyration 4 -hull_heeling_moment 26827 "
+                         "-hull_damping_ratio 1 -holdfast_dt 0.2 -holdfast_time_end 30 -pc_type lu -holdfast_output " +
+                         kOut + " -holdfast_output_interval 0");
+  const test::Table series = test::LoadTable(kOut + "/series.csv");
+  double sum = 0;
+  int n = 0;
+  for (const auto &row : series.rows)
+    if (row[series.column("time_s")] >= 20) {
+      sum += row[series.column("roll_angle_deg")];
+      ++n;
+    }
+  const double heel = sum / n;
+  PetscPrintf(PETSC_COMM_WORLD, "slack tank: heel %.5f deg over 20-30 s against %.5f deg (%.2e); GM alone %.4f deg\n",
+              heel, exact, heel / exact - 1, std::asin(M / (g * delta * gm)) * 180 / M_PI);
+  EXPECT_LT(std::fabs(heel / exact - 1), 2e-3); // measured 1e-4 (the slosh's slow drift reaches 1e-3 by 60 s)
 }
