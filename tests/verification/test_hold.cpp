@@ -10,8 +10,9 @@
 // The hull whose roll is an unknown (ch. 6 digest scene S9, issue 14 scene 5a): a cargo made rigid (C =
 // 1 MPa) in the hull of the loaded Jian Fu Star rolls freely with the period 2 pi k / sqrt(g GM) of the
 // ship's own radius of gyration and GM, whatever the hold carries; and the hull's rows have the
-// residual's derivative in the AD Jacobian, in both forms of the hold's moment (with water in the hold:
-// the ore's regularised viscosity in a rolling hold is not differentiable to a difference quotient). A
+// residual's derivative in the AD Jacobian, in both forms of the hold's moment (with water in the hold: a
+// difference quotient's step takes the air's c = 0 below zero, where the ore's viscosity of 1e6 Pa s makes
+// the mixture's negative and the face's harmonic mean turns arithmetic, a jump no Newton iterate sees). A
 // slack water tank under a steady heeling moment heels by the angle of the ship's GM less the free
 // surface's correction (issue 14 scene 5b); the partitioned coupling converges to the monolithic solution
 // (5c).
