@@ -1,7 +1,9 @@
 #!/usr/bin/python3
-"""Pictures of a rolling-hold run (cases/rolling-hold): the cargo and its strain at up to six snapshots
-(hold.png), and from series.csv the roll angle, the normal force on the right hopper, the heeling moment
-of the cargo about the roll axis and its centre of gravity over time (hold_forces.png).
+"""Pictures of a rolling-hold run (cases/rolling-hold, cases/hull-roll): the cargo and its strain at up to
+six snapshots (hold.png; a hull whose roll is an unknown is drawn turned by its angle, as it lies in the
+sea), and from series.csv the roll angle, the normal force on the right hopper, the heeling moment of the
+cargo about the roll axis (a prescribed roll's runs) and its centre of gravity over time
+(hold_forces.png).
 usage: plot_hold.py OUTPUT_DIR [--times 1,8,15,...]"""
 import argparse
 import csv
@@ -37,23 +39,42 @@ if a.times:
     snaps = [min(snaps, key=lambda s: abs(s[0] - t)) for t in wanted]
 else:
     snaps = [snaps[i] for i in np.unique(np.linspace(0, len(snaps) - 1, min(6, len(snaps))).round().astype(int))]
+rows = list(csv.DictReader(open(os.path.join(a.out, "series.csv"))))
+col = lambda name: np.array([float(r[name]) for r in rows]) if name in rows[0] else None  # noqa: E731
+t = col("time_s")
+hull = col("hull_roll_0") is not None
+AXIS = (16.13, 7.6)  # the roll axis of the scenes (-frame_roll_centre)
+
+
+def turned(x, y, time):
+    """The hold's coordinates as the hull lies at time (the hull's angle), or unchanged."""
+    if not hull:
+        return x, y
+    th = np.interp(time, t, col("hull_roll_0"))
+    dx, dy = x - AXIS[0], y - AXIS[1]
+    return AXIS[0] + np.cos(th) * dx - np.sin(th) * dy, AXIS[1] + np.sin(th) * dx + np.cos(th) * dy
+
+
 n = len(snaps)
 fig, axes = plt.subplots(2, n, figsize=(2.6 * n, 3.4), squeeze=False)
 strain_max = max(1e-6, max(np.percentile(c["strain_norm"][c["soil"] > 0.5], 99) for _, c in snaps
                            if "strain_norm" in c and np.any(c["soil"] > 0.5)) if "strain_norm" in snaps[0][1] else 1)
-for k, (t, c) in enumerate(snaps):
+for k, (time, c) in enumerate(snaps):
     top, bottom = axes[0, k], axes[1, k]
-    top.tricontourf(c["x"], c["y"], np.clip(c["soil"], 0, 1), levels=np.linspace(-1e-6, 1 + 1e-6, 11), cmap=CARGO)
-    top.tricontour(c["x"], c["y"], c["soil"], levels=[0.5], colors="k", linewidths=0.6)
-    top.set_title(f"t = {t:.1f} s", fontsize=8)
+    x, y = turned(c["x"], c["y"], time)
+    top.tricontourf(x, y, np.clip(c["soil"], 0, 1), levels=np.linspace(-1e-6, 1 + 1e-6, 11), cmap=CARGO)
+    top.tricontour(x, y, c["soil"], levels=[0.5], colors="k", linewidths=0.6)
+    angle = f", {np.degrees(np.interp(time, t, col('hull_roll_0'))):.0f} deg" if hull else ""
+    top.set_title(f"t = {time:.1f} s{angle}", fontsize=8)
     if "strain_norm" in c:
         s = np.where(c["soil"] > 0.5, c["strain_norm"], np.nan)
         ok = np.isfinite(s)
-        bottom.tricontourf(c["x"][ok], c["y"][ok], s[ok], levels=np.linspace(0, strain_max, 11), cmap="viridis",
+        bottom.tricontourf(x[ok], y[ok], s[ok], levels=np.linspace(0, strain_max, 11), cmap="viridis",
                            extend="max")
-        bottom.tricontour(c["x"], c["y"], c["soil"], levels=[0.5], colors="w", linewidths=0.6)
+        bottom.tricontour(x, y, c["soil"], levels=[0.5], colors="w", linewidths=0.6)
+    ox, oy = turned(OUTLINE[:, 0], OUTLINE[:, 1], time)
     for ax in (top, bottom):
-        ax.plot(OUTLINE[:, 0], OUTLINE[:, 1], "k-", lw=0.6)
+        ax.plot(ox, oy, "k-", lw=0.6)
         ax.set_aspect("equal")
         ax.set_xticks([])
         ax.set_yticks([])
@@ -62,12 +83,10 @@ axes[1, 0].set_ylabel(f"strain norm (0-{strain_max:.2g})", fontsize=8)
 fig.tight_layout()
 fig.savefig(os.path.join(a.out, "hold.png"), dpi=110)
 
-rows = list(csv.DictReader(open(os.path.join(a.out, "series.csv"))))
-col = lambda name: np.array([float(r[name]) for r in rows]) if name in rows[0] else None  # noqa: E731
-t = col("time_s")
 panels = [("roll_angle_deg", "roll angle [deg]", 1), ("normal_force_hopper_right_N", "right hopper force [kN/m]", 1e-3),
           ("heeling_moment_Nm", "heeling moment [kN m/m]", 1e-3), ("soil_cog_x_m", "cargo centre x [m]", 1)]
-panels = [p for p in panels if col(p[0]) is not None]
+# the hull's moment is the contents' balance, not the walls' monitor (docs/hull.md)
+panels = [p for p in panels if col(p[0]) is not None and not (hull and p[0] == "heeling_moment_Nm")]
 fig, axes = plt.subplots(len(panels), 1, figsize=(5.5, 1.6 * len(panels)), sharex=True, squeeze=False)
 for ax, (name, label, scale) in zip(axes[:, 0], panels):
     ax.plot(t[1:], col(name)[1:] * scale, lw=1)

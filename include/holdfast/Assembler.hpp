@@ -74,7 +74,7 @@ private:
   // per owned cell, the cells its part of the global rows depends on (sorted), and where that part starts
   std::vector<std::vector<PetscInt>> globalStencil_;
   std::vector<size_t> globalStencilOffset_;
-  size_t globalCoupling_ = 0;        // where in rowBlock_ the global-coupling values start
+  size_t globalCoupling_ = 0; // where in rowBlock_ the global-coupling values start
   std::vector<PetscInt> localIndex_, ownedIndex_;
   std::vector<std::vector<PetscInt>> neighbours_; // per cell, the other cell of each interior face
   std::vector<double> minv_;                      // per cell and quantity: inverse LSQ matrix (dim x dim)

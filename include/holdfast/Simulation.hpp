@@ -88,7 +88,7 @@ private:
   int snapshot_ = 0;
   std::vector<std::pair<int, double>> snapshots_; // (index, time) of the snapshots written
   double nextOutput_ = 0, wallStart_ = 0, lastWall_ = 0;
-  double operatorStep_ = 0; // StepContext::fixedOperatorStep of the TS callbacks (0: the step)
+  double operatorStep_ = 0;      // StepContext::fixedOperatorStep of the TS callbacks (0: the step)
   double globalsRelaxation_ = 1; // partitioned coupling: the share of their Newton step the globals take
   PetscInt lastNewton_ = 0, lastKrylov_ = 0, rejected_ = 0;
   Checkpoint checkpoint_;

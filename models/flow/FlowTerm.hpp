@@ -4,9 +4,9 @@
 // manufactured source, the Eulerian displacement, the elliptic solid velocity, the mean pressure level.
 // A term gives the boundary values of its fields, face fluxes and cell residuals, and (when it owns a
 // global unknown) its parts of the global rows: a boundary face's part sees the face as the fluxes did
-// and their sum F, so that it can integrate the wall's force. It reads fields through the offsets it found by role or
-// name when it was created, and sees what the flow and the earlier terms computed at a face (the cells'
-// materials, the volume flux, the donor weight, the face fraction) in a FlowFace.
+// and their sum F, so that it can integrate the wall's force. It reads fields through the offsets it found by
+// role or name when it was created, and sees what the flow and the earlier terms computed at a face (the
+// cells' materials, the volume flux, the donor weight, the face fraction) in a FlowFace.
 //
 // A term is one file and exists once, as templates on the scalar type that FlowTermT forwards to for the
 // residual and both derivative types; a face flux is one function for interior and boundary faces.
@@ -69,7 +69,7 @@ template <class S> struct FlowCell {
   virtual void faceFlux(FlowFace<S> &, S *F) const SPEC;                                                     \
   virtual void cellResidual(const FlowCell<S> &, S *R) const SPEC;                                           \
   virtual void cellGlobalResidual(const FlowCell<S> &, S *RG) const SPEC;                                    \
-  virtual void boundaryGlobalResidual(const FlowFace<S> &, const S *F, S *RG) const SPEC;                   \
+  virtual void boundaryGlobalResidual(const FlowFace<S> &, const S *F, S *RG) const SPEC;                    \
   virtual void globalResidual(const S *G, const S *Gdot, const StepContext &, S *RG) const SPEC;
 
 class FlowTerm {
@@ -140,7 +140,7 @@ public:
   void cellGlobalResidual(const FlowCell<S> &cell, S *RG) const override {                                   \
     self().template cellGlobalResidualT<S>(cell, RG);                                                        \
   }                                                                                                          \
-  void boundaryGlobalResidual(const FlowFace<S> &face, const S *F, S *RG) const override {                  \
+  void boundaryGlobalResidual(const FlowFace<S> &face, const S *F, S *RG) const override {                   \
     self().template boundaryGlobalResidualT<S>(face, F, RG);                                                 \
   }                                                                                                          \
   void globalResidual(const S *G, const S *Gdot, const StepContext &ctx, S *RG) const override {             \

@@ -258,8 +258,8 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
         if (mesh.level[c]) continue;
         const CellGeom &cell = mesh.cells[c];
         flow->initialState(cell, U);
-        const double dm = flow->mix_.rho(flow->heavy(U)) * cell.volume, r[2] = {cell.x[0] - axis[0],
-                                                                               cell.x[1] - axis[1]};
+        const double dm = flow->mix_.rho(flow->heavy(U)) * cell.volume,
+                     r[2] = {cell.x[0] - axis[0], cell.x[1] - axis[1]};
         local[0] += dm;
         local[1] += dm * r[0];
         local[2] += dm * r[1];

@@ -8,8 +8,7 @@ namespace holdfast {
 
 // F: the face terms' flux at a boundary face; iv, ip: the velocity's and the pressure's offsets [N per unit
 // depth in 2D].
-template <class S>
-void WallForce(const FlowFace<S> &face, const S *F, int iv, int ip, int dim, S *force) {
+template <class S> void WallForce(const FlowFace<S> &face, const S *F, int iv, int ip, int dim, S *force) {
   for (int k = 0; k < dim; ++k) force[k] = F[iv + k] + face.UR[ip] * face.f.n[k] * face.f.area;
 }
 

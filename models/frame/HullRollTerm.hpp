@@ -86,7 +86,8 @@ private:
   RollingFrameForce force_;
   bool coriolis_ = true;
   double theta0_ = 0;
-  int dim_ = 2, iv_ = 0, ip_ = 2, ig_ = 0, il_ = -1; // offsets: velocity, pressure (a cell); theta, L (globals)
+  int dim_ = 2, iv_ = 0, ip_ = 2, ig_ = 0,
+      il_ = -1; // offsets: velocity, pressure (a cell); theta, L (globals)
 };
 
 } // namespace holdfast

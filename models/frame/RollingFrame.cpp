@@ -6,7 +6,8 @@
 namespace holdfast {
 
 PetscErrorCode CreateRollingFrame(MPI_Comm comm, Layout *layout, const GravityPotential &gravity,
-                                  const HoldContentsAbout &contents, std::unique_ptr<BodyPotential> *potential,
+                                  const HoldContentsAbout &contents,
+                                  std::unique_ptr<BodyPotential> *potential,
                                   std::vector<std::unique_ptr<FlowTerm>> *terms, RollingFrameInfo *info) {
   static const char *const forms[] = {"literal", "noninertial"};
   PetscReal amplitude = 0, period = 10, centre[2] = {0, 0};
@@ -37,10 +38,11 @@ PetscErrorCode CreateRollingFrame(MPI_Comm comm, Layout *layout, const GravityPo
                              withCoriolis, &withCoriolis, &coriolisSet));
   PetscOptionsEnd();
   if (!rolling && !hull) return 0;
-  PetscCheck(!(rolling && hull), comm, PETSC_ERR_ARG_INCOMP,
-             "-frame_roll_amplitude prescribes the roll and -hull_roll makes it an unknown: give one of them");
-  PetscCheck(layout->dim == 2, comm, PETSC_ERR_SUP,
-             "%s: the rolling hold is two-dimensional", hull ? "-hull_roll" : "-frame_roll_amplitude");
+  PetscCheck(
+      !(rolling && hull), comm, PETSC_ERR_ARG_INCOMP,
+      "-frame_roll_amplitude prescribes the roll and -hull_roll makes it an unknown: give one of them");
+  PetscCheck(layout->dim == 2, comm, PETSC_ERR_SUP, "%s: the rolling hold is two-dimensional",
+             hull ? "-hull_roll" : "-frame_roll_amplitude");
   PetscCheck(std::isfinite(amplitude) && std::fabs(amplitude) < 90, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-frame_roll_amplitude must lie in (-90, 90) [deg], got %g", amplitude);
   PetscCheck(std::isfinite(period) && period > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
@@ -78,7 +80,8 @@ PetscErrorCode CreateRollingFrame(MPI_Comm comm, Layout *layout, const GravityPo
   info->centre[0] = centre[0];
   info->centre[1] = centre[1];
   info->roll = roll;
-  if (force.form == FrameForm::NonInertial && withCoriolis) terms->push_back(CoriolisTerm::create(*layout, roll));
+  if (force.form == FrameForm::NonInertial && withCoriolis)
+    terms->push_back(CoriolisTerm::create(*layout, roll));
   return 0;
 }
 

@@ -26,13 +26,15 @@ using HoldContentsAbout = std::function<PetscErrorCode(const double *axis, HoldC
 // Without -frame_roll_amplitude or -hull_roll the hold stands still: *potential stays null and no term is
 // added.
 PetscErrorCode CreateRollingFrame(MPI_Comm comm, Layout *layout, const GravityPotential &gravity,
-                                  const HoldContentsAbout &contents, std::unique_ptr<BodyPotential> *potential,
+                                  const HoldContentsAbout &contents,
+                                  std::unique_ptr<BodyPotential> *potential,
                                   std::vector<std::unique_ptr<FlowTerm>> *terms, RollingFrameInfo *info);
 
 // Reads the -hull_* options: the hull's data per metre from the loaded ship's less the hold's contents.
 // force: the frame's body force (its centre is the roll axis); coriolis: whether the cells feel the
 // Coriolis force.
 PetscErrorCode CreateHullRoll(MPI_Comm comm, Layout *layout, const RollingFrameForce &force, bool coriolis,
-                              const HoldContentsAbout &contents, std::unique_ptr<FlowTerm> *term, int *offset);
+                              const HoldContentsAbout &contents, std::unique_ptr<FlowTerm> *term,
+                              int *offset);
 
 } // namespace holdfast

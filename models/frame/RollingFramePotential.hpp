@@ -11,7 +11,8 @@ namespace holdfast {
 
 class RollingFramePotential : public BodyPotentialT<RollingFramePotential> {
 public:
-  RollingFramePotential(const RollingFrameForce &force, const RollSource &roll) : force_(force), roll_(roll) {}
+  RollingFramePotential(const RollingFrameForce &force, const RollSource &roll)
+      : force_(force), roll_(roll) {}
 
   template <class S>
   S differenceT(const double *x, const double *d, const S *G, const StepContext &ctx) const {

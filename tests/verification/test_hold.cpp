@@ -102,15 +102,17 @@ namespace {
 // The hold at L/34 with the hull: the flat ore (or a rigid one), heeled by theta0 at the start.
 std::string HullScene(const std::string &extra) {
   return "-options_file " HOLDFAST_SOURCE_DIR "/cases/rolling-hold/hold.opts -dm_plex_filename " +
-         HoldMesh(32.26 / 34) + " -hull_roll -holdfast_output " + kOut + " -holdfast_output_interval 0 " + extra;
+         HoldMesh(32.26 / 34) + " -hull_roll -holdfast_output " + kOut + " -holdfast_output_interval 0 " +
+         extra;
 }
 } // namespace
 
 TEST(Hull, RigidCargoRollsWithTheLoadedShipsPeriod) {
   // k = 0.317 B (B = 31.2 m), GM = 5 m, the -hull_* defaults: T = 8.8731 s, the digest's 8.87 s.
   const double k = 0.317 * 31.2, gm = 5.0, g = 9.81, exact = 2 * M_PI * k / std::sqrt(g * gm);
-  auto sim = test::Scene(HullScene("-granular_cohesion 1e6 -hull_roll_initial 2 -ts_type bdf -holdfast_dt 0.1 "
-                                   "-holdfast_time_end 9.5"));
+  auto sim =
+      test::Scene(HullScene("-granular_cohesion 1e6 -hull_roll_initial 2 -ts_type bdf -holdfast_dt 0.1 "
+                            "-holdfast_time_end 9.5"));
   const test::Table series = test::LoadTable(kOut + "/series.csv");
   const size_t it = series.column("time_s"), ia = series.column("roll_angle_deg");
   std::vector<double> crossings, peaks;
@@ -125,8 +127,9 @@ TEST(Hull, RigidCargoRollsWithTheLoadedShipsPeriod) {
   ASSERT_EQ(crossings.size(), 2u);
   ASSERT_EQ(peaks.size(), 2u);
   const double period = 2 * (crossings[1] - crossings[0]);
-  PetscPrintf(PETSC_COMM_WORLD, "rigid cargo: free roll period %.5f s against %.5f s (%.3e), peaks %.5f, %.5f deg\n",
-              period, exact, period / exact - 1, peaks[0], peaks[1]);
+  PetscPrintf(PETSC_COMM_WORLD,
+              "rigid cargo: free roll period %.5f s against %.5f s (%.3e), peaks %.5f, %.5f deg\n", period,
+              exact, period / exact - 1, peaks[0], peaks[1]);
   // BDF2's phase error at omega dt = 0.07 is most of the measured 0.16 %
   EXPECT_LT(std::fabs(period / exact - 1), 3e-3);
   EXPECT_GT(peaks[1], 0.995 * 2); // measured 1.9963 deg after one period: BDF2's damping, the cargo's creep
@@ -137,10 +140,11 @@ TEST(Hull, JacobianOfTheHullRows) {
   // fractions, as HRIC's switches are not differentiable; the Coriolis force on, so the contents' moment
   // reads the velocity.
   for (const char *moment : {"contents", "walls"}) {
-    auto sim = test::Scene(HullScene("-holdfast_physics free-surface -ic_water_level 4.977 -granular_displacement 0 "
-                                     "-vof_scheme upwind -hull_roll_initial 5 -holdfast_dt 0.1 -holdfast_time_end 0.2 "
-                                     "-hull_moment " +
-                                     std::string(moment)));
+    auto sim = test::Scene(
+        HullScene("-holdfast_physics free-surface -ic_water_level 4.977 -granular_displacement 0 "
+                  "-vof_scheme upwind -hull_roll_initial 5 -holdfast_dt 0.1 -holdfast_time_end 0.2 "
+                  "-hull_moment " +
+                  std::string(moment)));
     const double e = test::JacobianError(*sim);
     PetscPrintf(PETSC_COMM_WORLD, "hull, %s moment: Jacobian error %g\n", moment, e);
     EXPECT_LT(e, 1e-8) << moment; // measured 1e-9: round-off of the difference quotient
@@ -164,9 +168,10 @@ TEST(Hull, PartitionedCouplingConvergesToTheMonolithicSolution) {
     iterations[p] = 0;
     for (const auto &row : series.rows) iterations[p] += (int)row[series.column("newton_its")];
   }
-  PetscPrintf(PETSC_COMM_WORLD, "roll angle at 0.3 s: monolithic %.9f deg (%d iterations), partitioned %.9f deg (%d)\n",
+  PetscPrintf(PETSC_COMM_WORLD,
+              "roll angle at 0.3 s: monolithic %.9f deg (%d iterations), partitioned %.9f deg (%d)\n",
               angle[0], iterations[0], angle[1], iterations[1]);
-  EXPECT_NEAR(angle[1], angle[0], 1e-6); // measured 3e-7 deg
+  EXPECT_NEAR(angle[1], angle[0], 1e-6);       // measured 3e-7 deg
   EXPECT_GT(iterations[1], 2 * iterations[0]); // measured 57 against 23 iterations
 }
 
@@ -178,11 +183,12 @@ TEST(Hull, SlackTankHeelsWithTheFreeSurfaceCorrection) {
   // answer does not depend on them.
   const double delta = 6e4, gm = 4, rho = 1000, b = 10, g = 9.81, M = 26827, i = b * b * b / 12;
   const double exact = std::asin(M / (g * (delta * gm - rho * i))) * 180 / M_PI;
-  auto sim = test::Scene("-holdfast_physics free-surface -dm_plex_box_faces 40,16 -dm_plex_box_upper 10,4 "
-                         "-ic_water_level 2 -vof_viscosity_water 100 -frame_roll_centre 5,4 -hull_roll "
-                         "-hull_displacement 6e4 -hull_gm 4 -hull_radius_of_gyration 4 -hull_heeling_moment 26827 "
-                         "-hull_damping_ratio 1 -holdfast_dt 0.2 -holdfast_time_end 30 -pc_type lu -holdfast_output " +
-                         kOut + " -holdfast_output_interval 0");
+  auto sim = test::Scene(
+      "-holdfast_physics free-surface -dm_plex_box_faces 40,16 -dm_plex_box_upper 10,4 "
+      "-ic_water_level 2 -vof_viscosity_water 100 -frame_roll_centre 5,4 -hull_roll "
+      "-hull_displacement 6e4 -hull_gm 4 -hull_radius_of_gyration 4 -hull_heeling_moment 26827 "
+      "-hull_damping_ratio 1 -holdfast_dt 0.2 -holdfast_time_end 30 -pc_type lu -holdfast_output " +
+      kOut + " -holdfast_output_interval 0");
   const test::Table series = test::LoadTable(kOut + "/series.csv");
   double sum = 0;
   int n = 0;
@@ -192,7 +198,8 @@ TEST(Hull, SlackTankHeelsWithTheFreeSurfaceCorrection) {
       ++n;
     }
   const double heel = sum / n;
-  PetscPrintf(PETSC_COMM_WORLD, "slack tank: heel %.5f deg over 20-30 s against %.5f deg (%.2e); GM alone %.4f deg\n",
-              heel, exact, heel / exact - 1, std::asin(M / (g * delta * gm)) * 180 / M_PI);
+  PetscPrintf(PETSC_COMM_WORLD,
+              "slack tank: heel %.5f deg over 20-30 s against %.5f deg (%.2e); GM alone %.4f deg\n", heel,
+              exact, heel / exact - 1, std::asin(M / (g * delta * gm)) * 180 / M_PI);
   EXPECT_LT(std::fabs(heel / exact - 1), 2e-3); // measured 1e-4 (the slosh's slow drift reaches 1e-3 by 60 s)
 }
