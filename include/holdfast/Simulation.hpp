@@ -62,6 +62,7 @@ private:
   PetscErrorCode setUpSolver();
   PetscErrorCode excludeAlgebraicFromErrorTest();
   PetscErrorCode writeSnapshot(Vec U, double time);
+  PetscErrorCode warnUnusedOptions() const;
   PetscErrorCode record(PetscInt step, double time, double dt, PetscInt newton, PetscInt krylov,
                         PetscInt rejected, bool stopped, Vec U);
   PetscErrorCode runIda(); // SUNDIALS IDA instead of PETSc TS (SimulationIda.cpp)

@@ -375,6 +375,28 @@ PetscErrorCode Simulation::ProjectIntoBounds(SNESLineSearch, Vec X, Vec Y, Petsc
   return 0;
 }
 
+// An option nobody read is a typo or an option of another scene (an options file shared by scenes): a
+// warning, not an error, once the first step has made every solver read its own. Options that PETSc reads
+// only at the end (-log_view) are left out.
+PetscErrorCode Simulation::warnUnusedOptions() const {
+  PetscInt n;
+  char **names, **values;
+  PetscCall(PetscOptionsLeftGet(NULL, &n, &names, &values));
+  for (PetscInt i = 0; i < n; ++i) {
+    const std::string name = names[i][0] == '-' ? names[i] + 1 : names[i];
+    bool late = false;
+    for (const char *prefix : {"log", "malloc", "options_left", "memory_view", "info", "history", "objects"})
+      late = late || name.rfind(prefix, 0) == 0;
+    if (!late)
+      PetscCall(PetscPrintf(comm_,
+                            "holdfast: warning: option -%s was given but not used (unknown, or not read "
+                            "by this scene; -help lists its options)\n",
+                            name.c_str()));
+  }
+  PetscCall(PetscOptionsLeftRestore(NULL, &n, &names, &values));
+  return 0;
+}
+
 // A partitioned iterate: the globals take their share of the step (their Newton step with the cells
 // frozen), then the bounds.
 PetscErrorCode Simulation::PartitionedStep(SNESLineSearch ls, Vec X, Vec Y, PetscBool *changed, void *ctx) {
@@ -645,6 +667,7 @@ PetscErrorCode Simulation::record(PetscInt step, double time, double dt, PetscIn
     lastCheckpointWall_ = now;
     return reopenSeries(step);
   }
+  if (step == 1) PetscCall(warnUnusedOptions()); // every solver has read its options by the first step's end
   const PetscInt dNewton = newton - lastNewton_, dKrylov = krylov - lastKrylov_;
   lastNewton_ = newton;
   lastKrylov_ = krylov;

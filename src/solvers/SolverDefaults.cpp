@@ -7,7 +7,10 @@ namespace {
 PetscErrorCode SetDefault(const char *name, const char *value) {
   PetscBool set;
   PetscCall(PetscOptionsHasName(NULL, NULL, name, &set));
-  if (!set) PetscCall(PetscOptionsSetValue(NULL, name, value));
+  if (set) return 0;
+  PetscCall(PetscOptionsSetValue(NULL, name, value));
+  // A query marks the option used: a default the scene's solver does not read is no unused user input.
+  PetscCall(PetscOptionsHasName(NULL, NULL, name, &set));
   return 0;
 }
 } // namespace

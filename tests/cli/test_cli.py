@@ -120,6 +120,11 @@ for name, args, pattern in bad:
           code != 0 and re.search(pattern, text, re.S) is not None and not os.path.exists(os.path.join(work, out)),
           text)
 
+code, text = run(cavity + "-holdfast_dt 0.1 -holdfast_time_end 0.2 -pc_type lu -flow_viscosty 0.02".split())
+check("an option nobody reads (a typo) is named in a warning after the first step",
+      code == 0 and "option -flow_viscosty was given but not used" in text and "warning: option -pc_type" not in text,
+      text)
+
 code, text = run(["-help"] + cavity)
 check("-help lists holdfast options with units, only those of the scene's terms",
       code == 0 and "-holdfast_time_end" in text and "[s]" in text and "-bc_top_type" in text and "[Pa s]" in text
