@@ -57,8 +57,10 @@ def turned(x, y, time):
 
 n = len(snaps)
 fig, axes = plt.subplots(2, n, figsize=(2.6 * n, 3.4), squeeze=False)
-strain_max = max(1e-6, max(np.percentile(c["strain_norm"][c["soil"] > 0.5], 99) for _, c in snaps
-                           if "strain_norm" in c and np.any(c["soil"] > 0.5)) if "strain_norm" in snaps[0][1] else 1)
+# the strain's scale: its 99th percentile in the cargo, at most 2 (past 0.5 the cargo has failed, thesis
+# 6.3.2; single cells at the interface reach 1e4)
+strain_max = min(2.0, max(1e-6, max(np.percentile(c["strain_norm"][c["soil"] > 0.5], 99) for _, c in snaps
+                                    if "strain_norm" in c and np.any(c["soil"] > 0.5)))) if "strain_norm" in snaps[0][1] else 1
 for k, (time, c) in enumerate(snaps):
     top, bottom = axes[0, k], axes[1, k]
     x, y = turned(c["x"], c["y"], time)
