@@ -1,3 +1,5 @@
+#include "models/frame/HoldContentsMoment.hpp"
+#include "models/frame/HoldWallMoment.hpp"
 #include "models/frame/HullRollTerm.hpp"
 #include "models/frame/RollingFrame.hpp"
 #include <cmath>
@@ -8,10 +10,10 @@ namespace holdfast {
 // B = 31.2 m, and the cargo's share of the displacement 43 840.182 t / 57 474.825 t. A 2D hold is one
 // metre of that ship: the displacement per metre is the hold's contents over that share, unless given.
 PetscErrorCode CreateHullRoll(MPI_Comm comm, Layout *layout, const RollingFrameForce &force, bool coriolis,
-                              const HoldContentsAbout &contents, std::unique_ptr<FlowTerm> *term,
-                              int *offset) {
+                              const HoldContentsAbout &contents,
+                              std::vector<std::unique_ptr<FlowTerm>> *terms, int *offset) {
   static const char *const moments[] = {"contents", "walls"};
-  PetscInt moment = (PetscInt)HullMoment::Contents;
+  PetscInt moment = 0;
   PetscReal displacement = 0, cargoFraction = 43840.182 / 57474.825, gm = 5.0, radius = 0.317 * 31.2,
             dampingRatio = 0, heelingMoment = 0, waveMoment = 0, wavePeriod = 10, initial = 0;
   PetscBool displacementSet = PETSC_FALSE;
@@ -96,8 +98,11 @@ PetscErrorCode CreateHullRoll(MPI_Comm comm, Layout *layout, const RollingFrameF
   hull.scale = 1 / loaded;
   hull.centre[0] = axis[0];
   hull.centre[1] = axis[1];
-  *term =
-      HullRollTerm::create(layout, hull, (HullMoment)moment, force, coriolis, initial * M_PI / 180, offset);
+  terms->push_back(HullRollTerm::create(layout, hull, initial * M_PI / 180, offset));
+  if (moment == 0)
+    terms->push_back(HoldContentsMoment::create(layout, hull, force, coriolis, *offset));
+  else
+    terms->push_back(HoldWallMoment::create(*layout, hull, *offset));
   PetscCall(PetscInfo(
       NULL,
       "hull: Delta %g kg/m, hold %g kg/m at %g m from the axis, I %g (hold %g) kg m^2/m, K %g N m/m, "

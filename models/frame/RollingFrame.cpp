@@ -71,10 +71,8 @@ PetscErrorCode CreateRollingFrame(MPI_Comm comm, Layout *layout, const GravityPo
   roll.prescribed.amplitude = amplitude * M_PI / 180;
   roll.prescribed.period = period;
   if (hull) {
-    std::unique_ptr<FlowTerm> term;
     const bool cellsFeelCoriolis = force.form == FrameForm::NonInertial && withCoriolis;
-    PetscCall(CreateHullRoll(comm, layout, force, cellsFeelCoriolis, contents, &term, &roll.hull));
-    terms->push_back(std::move(term));
+    PetscCall(CreateHullRoll(comm, layout, force, cellsFeelCoriolis, contents, terms, &roll.hull));
   }
   *potential = std::make_unique<RollingFramePotential>(force, roll);
   info->centre[0] = centre[0];

@@ -31,10 +31,12 @@ PetscErrorCode CreateRollingFrame(MPI_Comm comm, Layout *layout, const GravityPo
                                   std::vector<std::unique_ptr<FlowTerm>> *terms, RollingFrameInfo *info);
 
 // Reads the -hull_* options: the hull's data per metre from the loaded ship's less the hold's contents.
+// Appends the hull's terms: its rows (HullRollTerm) and the hold's moment on it (HoldContentsMoment or
+// HoldWallMoment).
 // force: the frame's body force (its centre is the roll axis); coriolis: whether the cells feel the
 // Coriolis force.
 PetscErrorCode CreateHullRoll(MPI_Comm comm, Layout *layout, const RollingFrameForce &force, bool coriolis,
-                              const HoldContentsAbout &contents, std::unique_ptr<FlowTerm> *term,
-                              int *offset);
+                              const HoldContentsAbout &contents,
+                              std::vector<std::unique_ptr<FlowTerm>> *terms, int *offset);
 
 } // namespace holdfast
