@@ -253,7 +253,7 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
   { // a rolling hold: its body force in the balanced differences, its Coriolis force in momentum, its hull
     MixtureFlow *flow = m.get();
     auto contents = [flow, &mesh, comm](const double *axis, HoldContents *hold) -> PetscErrorCode {
-      double local[4] = {0, 0, 0, 0}, global[4], U[kMaxComponents];
+      double local[3] = {0, 0, 0}, global[3], U[kMaxComponents];
       for (PetscInt c = 0; c < mesh.numCells; ++c) {
         if (mesh.level[c]) continue;
         const CellGeom &cell = mesh.cells[c];
@@ -261,12 +261,11 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
         const double dm = flow->mix_.rho(flow->heavy(U)) * cell.volume,
                      r[2] = {cell.x[0] - axis[0], cell.x[1] - axis[1]};
         local[0] += dm;
-        local[1] += dm * r[0];
-        local[2] += dm * r[1];
-        local[3] += dm * (r[0] * r[0] + r[1] * r[1]);
+        local[1] += dm * r[1];
+        local[2] += dm * (r[0] * r[0] + r[1] * r[1]);
       }
-      PetscCallMPI(MPI_Allreduce(local, global, 4, MPI_DOUBLE, MPI_SUM, comm));
-      *hold = {global[0], global[2] / global[0], global[1] / global[0], global[3]};
+      PetscCallMPI(MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_SUM, comm));
+      *hold = {global[0], global[1] / global[0], global[2]};
       return 0;
     };
     PetscCall(CreateRollingFrame(comm, &m->layout_, m->body_.gravity, contents, &m->body_.frame, &m->terms_,
@@ -508,9 +507,7 @@ void MixtureFlow::faceMonitors(const FaceGeom &f, const CellGeom &c, const doubl
   if (mon_.wall.empty() || mon_.wall[f.region] < 0) return;
   // the wall's share of the discrete momentum balance: the face's stress flux and its pressure
   double UB[kMaxComponents], F[kMaxComponents] = {0};
-  boundaryState(f, c, UP, G, ctx, UB);
-  const FlowFace<double> fc = face(f, c, c, UP, (const double *)UB, QP, QP, G, &bcs_[f.region], ctx);
-  boundaryFluxT<double>(f, c, UP, QP, G, ctx, F);
+  const FlowFace<double> fc = boundaryFace(f, c, UP, QP, G, ctx, UB, F);
   double force[3], normal = 0;
   WallForce(fc, (const double *)F, iv_, ip_, dim_, force);
   for (int k = 0; k < dim_; ++k) normal += force[k] * f.n[k];

@@ -104,6 +104,11 @@ private:
   FlowFace<S> face(const FaceGeom &f, const CellGeom &cl, const CellGeom &cr, const S *UL, const S *UR,
                    const S *QL, const S *QR, const S *G, const BoundaryCondition *bc,
                    const StepContext &ctx) const;
+  // A boundary face with its boundary state UB and the face terms' flux F through it (F zeroed by the
+  // caller).
+  template <class S>
+  FlowFace<S> boundaryFace(const FaceGeom &f, const CellGeom &c, const S *UP, const S *QP, const S *G,
+                           const StepContext &ctx, S *UB, S *F) const;
   template <class S>
   void boundaryState(const FaceGeom &f, const CellGeom &c, const S *UP, const S *G, const StepContext &ctx,
                      S *UB) const;

@@ -117,12 +117,19 @@ void MixtureFlow::interiorFluxT(const FaceGeom &f, const CellGeom &cl, const Cel
 }
 
 template <class S>
-void MixtureFlow::boundaryFluxT(const FaceGeom &f, const CellGeom &c, const S *UP, const S *QP, const S *G,
-                                const StepContext &ctx, S *F) const {
-  S UB[kMaxComponents];
+FlowFace<S> MixtureFlow::boundaryFace(const FaceGeom &f, const CellGeom &c, const S *UP, const S *QP,
+                                      const S *G, const StepContext &ctx, S *UB, S *F) const {
   boundaryState(f, c, UP, G, ctx, UB);
   FlowFace<S> fc = face(f, c, c, UP, (const S *)UB, QP, QP, G, &bcs_[f.region], ctx);
   for (const FlowTerm *t : faceTerms_) t->faceFlux(fc, F);
+  return fc;
+}
+
+template <class S>
+void MixtureFlow::boundaryFluxT(const FaceGeom &f, const CellGeom &c, const S *UP, const S *QP, const S *G,
+                                const StepContext &ctx, S *F) const {
+  S UB[kMaxComponents];
+  boundaryFace(f, c, UP, QP, G, ctx, UB, F);
 }
 
 template <class S>
@@ -159,9 +166,7 @@ void MixtureFlow::boundaryGlobalResidualT(const FaceGeom &f, const CellGeom &c, 
   if (boundaryGlobalTerms_.empty()) return;
   S UB[kMaxComponents], F[kMaxComponents];
   for (S &v : F) v = 0.0;
-  boundaryState(f, c, UP, G, ctx, UB);
-  FlowFace<S> fc = face(f, c, c, UP, (const S *)UB, QP, QP, G, &bcs_[f.region], ctx);
-  for (const FlowTerm *t : faceTerms_) t->faceFlux(fc, F);
+  const FlowFace<S> fc = boundaryFace(f, c, UP, QP, G, ctx, UB, F);
   for (const FlowTerm *t : boundaryGlobalTerms_) t->boundaryGlobalResidual(fc, F, RG);
 }
 

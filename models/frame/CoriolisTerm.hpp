@@ -3,7 +3,7 @@
 // the hold: the non-inertial frame's only velocity-dependent part, implicit in the momentum rows (the AD
 // Jacobian gets its skew velocity-velocity block).
 #include "models/flow/FlowTerm.hpp"
-#include "models/frame/RollState.hpp"
+#include "models/frame/RollingFrameForce.hpp"
 #include <memory>
 
 namespace holdfast {
@@ -17,11 +17,11 @@ public:
     return t;
   }
   template <class S> void cellResidualT(const FlowCell<S> &cell, S *) const {
-    const S w = roll_.at(cell.G, cell.ctx.time).rate;
-    const S *v = &cell.U[iv_];
-    // the force -2 w e3 x v = 2 w (v2, -v1), with the minus sign of a source in the residual
-    cell.force[0] -= 2.0 * w * cell.rho * v[1];
-    cell.force[1] += 2.0 * w * cell.rho * v[0];
+    S a[2];
+    CoriolisAcceleration(roll_.at(cell.G, cell.ctx.time).rate, &cell.U[iv_], a);
+    // the force rho a, with the minus sign of a source in the residual
+    cell.force[0] -= cell.rho * a[0];
+    cell.force[1] -= cell.rho * a[1];
   }
 
 private:

@@ -37,8 +37,10 @@ public:
     S b[2];
     force_.at(x, roll, b);
     if (coriolis_) {
-      b[0] += 2.0 * w * v[1];
-      b[1] -= 2.0 * w * v[0];
+      S a[2];
+      CoriolisAcceleration(w, v, a);
+      b[0] += a[0];
+      b[1] += a[1];
     }
     const S m = cell.rho * cell.c.volume;
     RG[ig_ + 2] -= hull_.scale * m * (r[0] * b[1] - r[1] * b[0]);

@@ -18,7 +18,6 @@ namespace holdfast {
 struct HoldContents {
   double mass = 0;    // m [kg/m]
   double height = 0;  // z_c - z_axis: its centre of gravity relative to the axis [m]
-  double offset = 0;  // x_c - x_axis [m]
   double inertia = 0; // I_c = int rho |x - x_axis|^2 dV [kg m^2/m]
 };
 

@@ -20,10 +20,11 @@ PetscErrorCode CreateRollingFrame(MPI_Comm comm, Layout *layout, const GravityPo
                              "the hold rolls only when this is given",
                              NULL, amplitude, &amplitude, &rolling));
   PetscCall(PetscOptionsReal("-frame_roll_period", "Roll period T_R [s]", NULL, period, &period, NULL));
-  PetscCall(PetscOptionsBool("-hull_roll",
-                             "The hull's roll is an unknown of the Newton system, driven by the hold's wall "
-                             "forces (the -hull_* options), instead of a prescribed roll",
-                             NULL, hull, &hull, NULL));
+  PetscCall(
+      PetscOptionsBool("-hull_roll",
+                       "The hull's roll is an unknown of the Newton system, turned by the hold's contents "
+                       "(-hull_moment) and the -hull_* moments, instead of a prescribed roll",
+                       NULL, hull, &hull, NULL));
   PetscCall(PetscOptionsRealArray("-frame_roll_centre",
                                   "Rotation centre x1,x2 (the ship's centre of gravity) [m]", NULL, centre,
                                   &ncentre, &centreSet));

@@ -16,6 +16,12 @@ namespace holdfast {
 
 enum class FrameForm { Literal, NonInertial };
 
+// The Coriolis acceleration -2 omega e3 x v = 2 omega (v2, -v1) of a velocity v relative to the hold.
+template <class S> void CoriolisAcceleration(const S &omega, const S *v, S *a) {
+  a[0] = 2.0 * omega * v[1];
+  a[1] = -2.0 * omega * v[0];
+}
+
 struct RollingFrameForce {
   FrameForm form = FrameForm::NonInertial;
   double gravity = 9.81;         // g [m/s^2]
