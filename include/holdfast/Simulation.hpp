@@ -5,7 +5,9 @@
 #include "holdfast/FieldSets.hpp"
 #include "holdfast/Mesh.hpp"
 #include "holdfast/Physics.hpp"
+#include "holdfast/SecondOrderBackward.hpp"
 #include "holdfast/SimpleSolver.hpp"
+#include "holdfast/StepHistory.hpp"
 #include "holdfast/StepPredictor.hpp"
 #include <memory>
 #include <petscts.h>
@@ -27,6 +29,7 @@ struct RunOptions {
   double checkpointWall = 0;             // wall time between checkpoints [min], 0: none
   std::string restart;                   // checkpoint to continue from
   bool ida = false;                      // SUNDIALS IDA instead of PETSc TS
+  bool bdf2 = false;                     // holdfast's BDF2 on the TS implicit Euler step
   double idaRtol = 1e-4, idaAtol = 1e-4; // atol <= 1e-5 fails the start of the column collapse
 };
 
@@ -67,6 +70,7 @@ private:
                         PetscInt rejected, bool stopped, Vec U);
   PetscErrorCode runIda(); // SUNDIALS IDA instead of PETSc TS (SimulationIda.cpp)
   PetscErrorCode restart();
+  PetscErrorCode pollStopSignal();
   PetscErrorCode reopenSeries(PetscInt step);
   PetscErrorCode writeCheckpoint(PetscInt step, double time, double now, Vec U);
   static PetscErrorCode Monitor(TS, PetscInt, PetscReal, Vec, void *);
@@ -93,7 +97,9 @@ private:
   double globalsRelaxation_ = 1; // partitioned coupling: the share of their Newton step the globals take
   PetscInt lastNewton_ = 0, lastKrylov_ = 0, rejected_ = 0;
   Checkpoint checkpoint_;
+  StepHistory history_;                  // the last two accepted states (predictor, BDF2, checkpoints)
   StepPredictor predictor_;              // the first Newton iterate of a step (-holdfast_predictor)
+  SecondOrderBackward bdf2_;             // -holdfast_integrator bdf2
   std::vector<std::string> checkpoints_; // written by this run, oldest first (the last two are kept)
   std::string lastCheckpoint_;
   double nextCheckpoint_ = 0, lastCheckpointWall_ = 0;

@@ -33,7 +33,7 @@ PetscErrorCode Simulation::setUp(MPI_Comm comm) {
   char dir[PETSC_MAX_PATH_LEN];
   std::snprintf(dir, sizeof dir, "%s", opt_.outputDir.c_str());
   PetscBool quiet = PETSC_FALSE;
-  const char *integrators[] = {"ts", "ida"};
+  const char *integrators[] = {"ts", "bdf2", "ida"};
   PetscInt integrator = 0;
   char restartFile[PETSC_MAX_PATH_LEN] = "";
   PetscOptionsBegin(comm, NULL, "Run control", "holdfast");
@@ -54,9 +54,11 @@ PetscErrorCode Simulation::setUp(MPI_Comm comm) {
   PetscCall(PetscOptionsBool("-holdfast_quiet", "No progress line per step", NULL, quiet, &quiet, NULL));
   PetscCall(
       PetscOptionsEList("-holdfast_integrator",
-                        "Time integrator: PETSc TS (-ts_type beuler|bdf|cn), or SUNDIALS IDA (variable-order "
-                        "BDF with error control, -ida_rtol/-ida_atol)",
-                        NULL, integrators, 2, integrators[0], &integrator, NULL));
+                        "Time integrator: PETSc TS (-ts_type beuler|bdf|cn); bdf2, holdfast's variable-step "
+                        "BDF2 on TS's implicit Euler step (fixed or Courant-driven steps, its history in "
+                        "the checkpoints, so restarts repeat the run); or SUNDIALS IDA (variable-order BDF "
+                        "with error control, -ida_rtol/-ida_atol)",
+                        NULL, integrators, 3, integrators[0], &integrator, NULL));
   PetscCall(PetscOptionsReal("-ida_rtol", "IDA relative tolerance of the local error test [-]", NULL,
                              opt_.idaRtol, &opt_.idaRtol, NULL));
   PetscCall(PetscOptionsReal("-ida_atol", "IDA absolute tolerance of the local error test [state units]",
@@ -80,9 +82,8 @@ PetscErrorCode Simulation::setUp(MPI_Comm comm) {
              comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-holdfast_checkpoint_interval [s] and -holdfast_checkpoint_wall [min] must be finite and not "
              "negative");
-  opt_.ida = integrator == 1;
-  PetscCheck(!opt_.ida || (opt_.restart.empty() && opt_.checkpointInterval == 0 && opt_.checkpointWall == 0),
-             comm, PETSC_ERR_SUP, "Checkpoints and restarts are for the TS integrators; IDA has none yet");
+  opt_.bdf2 = integrator == 1;
+  opt_.ida = integrator == 2;
   PetscCheck(opt_.idaRtol > 0 && opt_.idaAtol > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-ida_rtol and -ida_atol must be positive");
   opt_.outputDir = dir;
@@ -121,7 +122,8 @@ PetscErrorCode Simulation::setUp(MPI_Comm comm) {
 }
 
 // The state, time, step and output clocks of the checkpoint, and the state before it for the step
-// predictor. BDF2 (-ts_type bdf) starts again at first order: its previous level is not in the checkpoint.
+// predictor and holdfast's BDF2. PETSc's TSBDF (-ts_type bdf) starts again with its own start step: its
+// levels are private to it.
 PetscErrorCode Simulation::restart() {
   RunClock clock;
   std::vector<double> G, Gprevious;
@@ -135,7 +137,7 @@ PetscErrorCode Simulation::restart() {
     assembler_->setGlobalValues(u, g->data());
     PetscCall(VecRestoreArray(V, &u));
   }
-  PetscCall(predictor_.restore(U_, previous, clock.previousStep));
+  PetscCall(history_.restore(U_, previous, clock.previousStep));
   PetscCall(VecDestroy(&previous));
   PetscCheck(clock.time < opt_.timeEnd, comm_, PETSC_ERR_ARG_OUTOFRANGE,
              "The checkpoint %s is at t = %g s, not before -holdfast_time_end %g s", opt_.restart.c_str(),
@@ -209,8 +211,8 @@ PetscErrorCode Simulation::writeCheckpoint(PetscInt step, double time, double no
   clock.snapshots = snapshots_;
   std::vector<double> G, Gprevious;
   PetscCall(assembler_->globalValues(U, &G));
-  Vec previous = predictor_.previous();
-  clock.previousStep = predictor_.previousStep();
+  Vec previous = history_.previous();
+  clock.previousStep = history_.previousStep();
   if (previous) PetscCall(assembler_->globalValues(previous, &Gprevious));
   lastCheckpoint_ = opt_.outputDir + name;
   PetscCall(checkpoint_.write(lastCheckpoint_, U, G, clock, previous, Gprevious));
@@ -295,11 +297,11 @@ PetscErrorCode Simulation::setUpSolver() {
   PetscCall(PetscOptionsEList("-holdfast_driver",
                               "Nonlinear solver of each step: monolithic Newton-Krylov, or segregated SIMPLE",
                               NULL, drivers, 2, drivers[driver], &driver, NULL));
-  PetscCall(PetscOptionsEList(
-      "-holdfast_predictor",
-      "First iterate of a step (implicit Euler, Crank-Nicolson): the last state, or its linear "
-      "extrapolation from the last two",
-      NULL, predictors, 2, predictors[predictor], &predictor, NULL));
+  PetscCall(PetscOptionsEList("-holdfast_predictor",
+                              "First iterate of a step (implicit Euler, holdfast's BDF2, Crank-Nicolson): "
+                              "the last state, or its linear "
+                              "extrapolation from the last two",
+                              NULL, predictors, 2, predictors[predictor], &predictor, NULL));
   PetscCall(PetscOptionsEList(
       "-holdfast_globals_coupling",
       "The global unknowns (a hull's roll) and the cells: one Newton system, or partitioned (each Newton "
@@ -338,7 +340,24 @@ PetscErrorCode Simulation::setUpSolver() {
   // TSTHETA's midpoint form solves for the state inside the step.
   PetscBool oneStep;
   PetscCall(PetscObjectTypeCompareAny((PetscObject)ts_, &oneStep, TSBEULER, TSCN, ""));
-  if (predictor == 1 && oneStep) PetscCall(predictor_.setUp(ts_, fieldSets_, U_));
+  if (opt_.bdf2) {
+    TSAdapt adapt;
+    TSAdaptType adaptType;
+    PetscCall(TSGetAdapt(ts_, &adapt));
+    PetscCall(TSAdaptGetType(adapt, &adaptType));
+    PetscBool euler;
+    PetscCall(PetscObjectTypeCompare((PetscObject)ts_, TSBEULER, &euler));
+    PetscCheck(euler && std::string(adaptType) == TSADAPTNONE, comm_, PETSC_ERR_ARG_INCOMP,
+               "-holdfast_integrator bdf2 runs on TS's implicit Euler step with holdfast's step control: "
+               "drop -ts_type and -ts_adapt_type (for BDF with error control: -ts_type bdf -ts_adapt_type "
+               "basic, or -holdfast_integrator ida)");
+    PetscCall(history_.setUp(U_));
+    PetscCall(bdf2_.setUp(history_));
+  }
+  if (predictor == 1 && oneStep) {
+    PetscCall(history_.setUp(U_));
+    PetscCall(predictor_.setUp(ts_, fieldSets_, history_));
+  }
   return 0;
 }
 
@@ -432,7 +451,9 @@ PetscErrorCode Simulation::IFunction(TS ts, PetscReal t, Vec U, Vec Udot, Vec F,
   auto *sim = static_cast<Simulation *>(ctx);
   PetscReal dt;
   PetscCall(TSGetTimeStep(ts, &dt));
-  PetscCall(sim->evaluateResidual(t, dt, U, Udot, F, sim->operatorStep_));
+  Vec rate = Udot; // Euler's, or BDF2's from it
+  if (sim->bdf2_.active()) PetscCall(sim->bdf2_.rate(dt, Udot, &rate));
+  PetscCall(sim->evaluateResidual(t, dt, U, rate, F, sim->operatorStep_));
   return 0;
 }
 
@@ -445,7 +466,12 @@ PetscErrorCode Simulation::IJacobian(TS ts, PetscReal t, Vec U, Vec Udot, PetscR
   PetscInt it;
   PetscCall(TSGetSNES(ts, &snes));
   PetscCall(SNESGetIterationNumber(snes, &it));
-  PetscCall(sim->evaluateJacobian(t, dt, shift, U, Udot, A, B, sim->operatorStep_, (int)it));
+  Vec rate = Udot;
+  if (sim->bdf2_.active()) {
+    PetscCall(sim->bdf2_.rate(dt, Udot, &rate));
+    shift *= sim->bdf2_.shiftFactor(dt);
+  }
+  PetscCall(sim->evaluateJacobian(t, dt, shift, U, rate, A, B, sim->operatorStep_, (int)it));
   return 0;
 }
 
@@ -570,16 +596,21 @@ PetscErrorCode Simulation::PostStep(TS ts) {
   PetscCall(TSGetSolution(ts, &U));
   PetscCall(TSGetTime(ts, &t));
   PetscCall(TSGetPrevTime(ts, &tPrev));
-  PetscCall(sim->predictor_.accept(U, t - tPrev));
+  PetscCall(sim->history_.accept(U, t - tPrev));
   PetscCall(NextStep(ts, sim));
-  int signo = (int)gStopSignal;
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &signo, 1, MPI_INT, MPI_MAX, sim->comm_));
   TSConvergedReason reason;
   PetscCall(TSGetConvergedReason(ts, &reason));
-  if (signo && reason == TS_CONVERGED_ITERATING) {
-    sim->stopSignal_ = signo;
-    PetscCall(TSSetConvergedReason(ts, TS_CONVERGED_USER));
-  }
+  if (reason != TS_CONVERGED_ITERATING) return 0;
+  PetscCall(sim->pollStopSignal());
+  if (sim->stopSignal_) PetscCall(TSSetConvergedReason(ts, TS_CONVERGED_USER));
+  return 0;
+}
+
+// SIGTERM or SIGINT on any rank, into stopSignal_ on all.
+PetscErrorCode Simulation::pollStopSignal() {
+  int signo = (int)gStopSignal;
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &signo, 1, MPI_INT, MPI_MAX, comm_));
+  stopSignal_ = signo;
   return 0;
 }
 
@@ -746,11 +777,13 @@ PetscErrorCode Simulation::run() {
     }
   }
   PetscCallMPI(MPI_Barrier(comm_));
-  if (opt_.ida) return runIda();
   // Over PETSc's handlers, which would end the run at once; theirs again after the solve.
   const auto previousTerm = std::signal(SIGTERM, OnStopSignal),
              previousInt = std::signal(SIGINT, OnStopSignal);
-  PetscCall(TSSolve(ts_, U_));
+  if (opt_.ida)
+    PetscCall(runIda());
+  else
+    PetscCall(TSSolve(ts_, U_));
   std::signal(SIGTERM, previousTerm);
   std::signal(SIGINT, previousInt);
   PetscCheck(
@@ -758,6 +791,7 @@ PetscErrorCode Simulation::run() {
       "Stopped by signal %d. Continue with the same options and -holdfast_restart %s (output written so far "
       "is kept in %s)",
       stopSignal_, lastCheckpoint_.c_str(), opt_.outputDir.c_str());
+  if (opt_.ida) return 0; // runIda reports its own failure
   TSConvergedReason reason;
   PetscCall(TSGetConvergedReason(ts_, &reason));
   SNESConvergedReason snesReason = SNES_CONVERGED_ITERATING;

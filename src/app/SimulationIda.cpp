@@ -82,20 +82,29 @@ PetscErrorCode Simulation::runIda() {
   PetscCall(VecDuplicate(U_, &c.y));
   PetscCall(VecDuplicate(U_, &c.yp));
   // IDA's error test needs a consistent Udot(0) (a column at rest accelerates at once); take it, and
-  // the algebraic pressure, from one implicit Euler step of 1e-3 -holdfast_dt.
-  const double t0 = 1e-3 * opt_.timeStep;
+  // the algebraic pressure, from one implicit Euler step of 1e-3 -holdfast_dt. A restart starts IDA
+  // again in the same way from the checkpoint's state and time, with the checkpoint's next step as its
+  // first: IDA's order and step history are not kept, so the restarted run agrees with the uninterrupted
+  // one to IDA's tolerances, not bitwise.
+  PetscReal start, firstStep;
+  PetscInt step0;
+  PetscCall(TSGetTime(ts_, &start));
+  PetscCall(TSGetTimeStep(ts_, &firstStep));
+  PetscCall(TSGetStepNumber(ts_, &step0));
+  const double t0 = start + 1e-3 * opt_.timeStep;
   PetscCall(VecCopy(U_, Udot));
   PetscCall(TSMonitorCancel(ts_));
+  PetscCall(TSSetPostStep(ts_, NULL));
   PetscCall(TSSetType(ts_, TSBEULER));
-  PetscCall(TSSetTimeStep(ts_, t0));
+  PetscCall(TSSetTimeStep(ts_, t0 - start));
   PetscCall(TSSetMaxTime(ts_, t0));
   operatorStep_ = opt_.timeStep; // the operator IDA integrates
   PetscCall(TSSolve(ts_, U_));
   TSConvergedReason reason;
   PetscCall(TSGetConvergedReason(ts_, &reason));
   PetscCheck(reason > 0, comm_, PETSC_ERR_NOT_CONVERGED, "The implicit Euler start step of IDA failed");
-  PetscCall(VecAYPX(Udot, -1.0, U_)); // U(t0) - U(0)
-  PetscCall(VecScale(Udot, 1.0 / t0));
+  PetscCall(VecAYPX(Udot, -1.0, U_)); // U(t0) - U(start)
+  PetscCall(VecScale(Udot, 1.0 / (t0 - start)));
   // Differential (1) and algebraic (0) fields: the pressure and an elliptic field have no time derivative.
   PetscCall(VecSet(id, 1.0));
   for (size_t f = 0; f < physics_->layout().fields.size(); ++f)
@@ -110,7 +119,7 @@ PetscErrorCode Simulation::runIda() {
   IDASetId(c.mem, nid);
   IDASetSuppressAlg(c.mem, SUNTRUE);
   IDASetStopTime(c.mem, opt_.timeEnd);
-  IDASetInitStep(c.mem, opt_.timeStep);
+  IDASetInitStep(c.mem, firstStep);
   if (opt_.timeStepMax > 0) IDASetMaxStep(c.mem, opt_.timeStepMax);
   IDASetMaxNumSteps(c.mem, -1);
   SNES snes;
@@ -130,22 +139,27 @@ PetscErrorCode Simulation::runIda() {
   KSP ksp;
   PetscCall(SNESGetKSP(snes, &ksp));
 
-  PetscCall(record(0, t0, t0, 0, 0, 0, false, U_));
+  // A restart's first row is the checkpoint's, in series.csv already: record() reopens the series there.
+  PetscCall(record(step0, t0, t0 - start, 0, 0, 0, false, U_));
   realtype t = t0;
   int flag = IDA_SUCCESS;
-  for (PetscInt step = 1; t < opt_.timeEnd * (1 - 1e-12) && step <= opt_.maxSteps; ++step) {
+  for (PetscInt step = step0 + 1; t < opt_.timeEnd * (1 - 1e-12) && step <= opt_.maxSteps; ++step) {
     flag = IDASolve(c.mem, opt_.timeEnd, &t, y, yp, IDA_ONE_STEP);
     if (flag < 0) break;
     long nni, etf, ncf;
-    realtype h;
+    realtype h, next;
     PetscInt krylov;
     IDAGetNumNonlinSolvIters(c.mem, &nni);
     IDAGetNumErrTestFails(c.mem, &etf);
     IDAGetNumNonlinSolvConvFails(c.mem, &ncf);
     IDAGetLastStep(c.mem, &h);
+    IDAGetCurrentStep(c.mem, &next);
+    PetscCall(TSSetTimeStep(ts_, next)); // the step a checkpoint records as the next
     PetscCall(KSPGetTotalIterations(ksp, &krylov));
-    PetscCall(record(step, t, h, (PetscInt)nni, krylov, (PetscInt)(etf + ncf),
-                     flag == IDA_TSTOP_RETURN || step == opt_.maxSteps, U_));
+    const bool last = flag == IDA_TSTOP_RETURN || step == opt_.maxSteps;
+    if (!last) PetscCall(pollStopSignal());
+    PetscCall(record(step, t, h, (PetscInt)nni, krylov, (PetscInt)(etf + ncf), last || stopSignal_, U_));
+    if (stopSignal_) break;
   }
   if (flag < 0) {
     long etf = 0, ncf = 0, nre = 0;

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Checkpoint and restart (issue 15): a run killed mid-way (SIGKILL) and continued from its last checkpoint
 ends in the uninterrupted run's state, bitwise, with series.csv and the snapshots as if never stopped; for
-the dam break, a porous scene, and the granular scene with the displacement and the m_c ramp. SIGTERM stops
+the dam break (implicit Euler and holdfast's BDF2), a porous scene, and the granular scene with the
+displacement and the m_c ramp. IDA restarts afresh from a checkpoint: the same result to its tolerances. SIGTERM stops
 a run with a checkpoint, a non-zero exit and a message naming -holdfast_restart. A checkpoint written on 2
 ranks continues on 1 and the reverse, to solver tolerance. Prints 'N passed, N failed'.
 usage: test_restart.py HOLDFAST SOURCE_DIR MPIEXEC"""
@@ -24,6 +25,9 @@ passed = failed = 0
 SCENES = {
     "dam-break": f"-options_file {src}/cases/dam-break/scene.opts -dm_plex_box_faces 30,18 -holdfast_time_end 0.1 "
                  "-holdfast_output_interval 0.05",
+    # holdfast's BDF2 keeps its previous level in the checkpoint: bitwise too
+    "dam-break-bdf2": f"-options_file {src}/cases/dam-break/scene.opts -dm_plex_box_faces 30,18 "
+                      "-holdfast_time_end 0.1 -holdfast_output_interval 0.05 -holdfast_integrator bdf2",
     "porous": f"-options_file {src}/cases/porous-dam-break/scene.opts -dm_plex_box_faces 34,22 "
               "-holdfast_time_end 0.1 -holdfast_output_interval 0.05",
     "granular": f"-options_file {src}/cases/granular-collapse/scene.opts -dm_plex_box_faces 30,10 "
@@ -145,6 +149,32 @@ for write, read in ((2, 1), (1, 2)):
     diff = max_relative_difference("dam-break-full", out, "cells.0002.csv") if rc == rc2 == 0 else 1.0
     check(f"written on {write} ranks, continued on {read}: equal to 1e-8 (measured {diff:.1e})", diff < 1e-8,
           log + log2)
+
+# IDA keeps no history in a checkpoint: it starts again from the checkpoint's state as it starts a run,
+# so the steps after it differ and the restarted run is as accurate as the uninterrupted one, not equal to
+# it. Both are measured against a run at ten times the relative tolerance: at rtol = atol = 1e-4 the
+# uninterrupted run is 2.3e-3 of the fields' largest values from it, the run restarted at its third step
+# 4.1e-3 (and 5.7e-3 from the uninterrupted run).
+SCENES["ida"] = SCENES["dam-break"] + " -holdfast_integrator ida -ida_atol 1e-4"
+rc0, log0 = run("ida", "ida-reference", extra=["-ida_rtol", "1e-5"])
+rc, log = run("ida", "ida-full", extra=["-ida_rtol", "1e-4"])
+check("ida: uninterrupted and reference runs", rc == rc0 == 0, log + log0)
+rc, log = killed_at_checkpoint("ida", "ida-killed", 3, signal.SIGKILL)
+ckpt = last_checkpoint("ida-killed")
+rc, log = run("ida", "ida-killed", extra=["-holdfast_restart", ckpt]) if ckpt else (1, "no checkpoint")
+ok = rc == 0
+full = max_relative_difference("ida-reference", "ida-full", "cells.0002.csv") if ok else 1.0
+restarted = max_relative_difference("ida-reference", "ida-killed", "cells.0002.csv") if ok else 1.0
+check(f"ida: killed and restarted, within twice the uninterrupted run's error ({restarted:.1e} against "
+      f"{full:.1e})", ok and restarted < 2 * full, log)
+cont, complete = rows("ida-killed")
+steps = [int(r[0]) for r in cont[1:]]
+times = [float(r[1]) for r in cont[1:]]
+check("ida: series.csv complete, steps consecutive and times increasing",
+      complete and steps == list(range(len(steps))) and all(b > a for a, b in zip(times, times[1:])))
+rc, log = killed_at_checkpoint("ida", "ida-term", 2, signal.SIGTERM)
+check("ida: SIGTERM writes a checkpoint and names -holdfast_restart",
+      rc != 0 and "-holdfast_restart" in log and last_checkpoint("ida-term") is not None, log)
 
 # Bad restarts: a clear message and a non-zero exit.
 rc, log = run("dam-break", "bad", extra=["-holdfast_restart", "/nonexistent/checkpoint.h5"])

@@ -122,13 +122,23 @@ TEST(ManufacturedSolution, SteadyTriangles) {
   Study("steady triangles", kSteady, meshes, 2000, 1.7, 0.5);
 }
 
+// Time step refined with the mesh: second order in space and time together, for PETSc's TSBDF and for
+// holdfast's BDF2 on the implicit Euler step (whose first step is Euler's). Both measure 2.00 (velocity) and
+// 1.98 (pressure); implicit Euler on the same meshes 1.13 and 1.40, which the bounds reject.
+const std::string kUnsteady =
+    "-mms unsteady -flow_density 1 -mms_viscosity 0.1 -flow_convection cds "
+    "-holdfast_time_end 0.5 -holdfast_output out/test_mms -pc_type lu -snes_rtol 1e-12 "
+    "-snes_atol 1e-13 ";
+const std::vector<std::string> kUnsteadyMeshes = {"-dm_plex_box_faces 8,8 -holdfast_dt 0.1",
+                                                  "-dm_plex_box_faces 16,16 -holdfast_dt 0.05",
+                                                  "-dm_plex_box_faces 32,32 -holdfast_dt 0.025"};
+
 TEST(ManufacturedSolution, UnsteadyCartesianBDF2) {
-  // Time step refined with the mesh, BDF2: second order in space and time together.
-  Study("unsteady cartesian bdf2",
-        "-mms unsteady -flow_density 1 -mms_viscosity 0.1 -flow_convection cds -holdfast_time_end 0.5 "
-        "-holdfast_output out/test_mms -pc_type lu -snes_rtol 1e-12 -snes_atol 1e-13 -ts_type bdf "
-        "-ts_bdf_order 2",
-        {"-dm_plex_box_faces 16,16 -holdfast_dt 0.05", "-dm_plex_box_faces 32,32 -holdfast_dt 0.025",
-         "-dm_plex_box_faces 64,64 -holdfast_dt 0.0125"},
-        0.5, 1.8, 1.5);
+  Study("unsteady cartesian bdf2", kUnsteady + "-ts_type bdf -ts_bdf_order 2", kUnsteadyMeshes, 0.5, 1.9,
+        1.85);
+}
+
+TEST(ManufacturedSolution, UnsteadyCartesianHoldfastBDF2) {
+  Study("unsteady cartesian holdfast bdf2", kUnsteady + "-holdfast_integrator bdf2", kUnsteadyMeshes, 0.5,
+        1.9, 1.85);
 }
