@@ -80,3 +80,7 @@ holdfast_mpi_test(bingham verify_bingham)
 
 holdfast_test(verify_hold verification/test_hold.cpp)
 holdfast_mpi_test(hold verify_hold)
+
+# Benchmarks (not tests): the Jacobian's cost in residuals, for issue 13's target.
+add_executable(jacobian_cost bench/jacobian_cost.cpp)
+target_link_libraries(jacobian_cost PRIVATE holdfast_app)

@@ -12,17 +12,23 @@
 
 namespace holdfast {
 
-// Two derivative types, chosen per problem by the number of derivatives its largest local stencil
+// Three derivative types, chosen per problem by the number of derivatives its largest local stencil
 // needs (a face sees both cells' values and every gradient; a cell's gradients see it and its
-// neighbours): ADReal keeps up to kMaxDerivatives on the stack, which covers every 2D scene and the 3D
-// single- and two-phase ones; ADRealWide has no limit and allocates, for the rest (3D granular with the
+// neighbours). The two fixed-length ones live on the stack and compute all their derivatives in loops of
+// compile-time length, which the compiler unrolls and vectorises: ADRealNarrow for the 2D single- and
+// two-phase scenes (18-24 derivatives), ADReal for the 2D granular and hold scenes (30-34) and the 3D
+// two-phase ones (40). ADRealWide has no limit and allocates, for the rest (3D granular with the
 // displacement and the elliptic solid velocity: 94 derivatives a face).
-constexpr int kMaxDerivatives = 64;
-using ADReal = Sacado::Fad::SLFad<double, kMaxDerivatives>;
+constexpr int kNarrowDerivatives = 24, kMaxDerivatives = 40;
+using ADRealNarrow = Sacado::Fad::SFad<double, kNarrowDerivatives>;
+using ADReal = Sacado::Fad::SFad<double, kMaxDerivatives>;
 using ADRealWide = Sacado::Fad::DFad<double>;
 
 inline double value(double x) {
   return x;
+}
+inline double value(const ADRealNarrow &x) {
+  return x.val();
 }
 inline double value(const ADReal &x) {
   return x.val();

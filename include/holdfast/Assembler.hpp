@@ -60,7 +60,7 @@ private:
   Physics &phys_;
   int dim_, nc_, nq_;
   PetscInt pinCell_ = -1; // local cell whose pinned component carries the gauge condition
-  bool wide_ = false;     // the stencil needs more derivatives than ADReal holds: ADRealWide
+  int derivatives_ = 0;   // of the largest local stencil: the derivative type (AD.hpp)
   std::vector<int> fluxGradients_, cellGradients_; // gradient entries (q * dim + k) seeded at faces, cells
   // Global unknowns: ng_ of them, held by the first rank at local offset gLocal_ and owned offset gOwned_
   // (-1 elsewhere), global index gIndex_ everywhere; their values and rates G_ (2 ng_), broadcast at each

@@ -95,6 +95,7 @@ public:
   virtual void initialGlobals(double *) const {}
   HOLDFAST_FLOW_TERM_KERNELS(double, = 0)
   HOLDFAST_FLOW_TERM_KERNELS(ADReal, = 0)
+  HOLDFAST_FLOW_TERM_KERNELS(ADRealNarrow, = 0)
   HOLDFAST_FLOW_TERM_KERNELS(ADRealWide, = 0)
 };
 
@@ -148,6 +149,7 @@ public:
   }
   HOLDFAST_FLOW_TERM_FORWARD(double)
   HOLDFAST_FLOW_TERM_FORWARD(ADReal)
+  HOLDFAST_FLOW_TERM_FORWARD(ADRealNarrow)
   HOLDFAST_FLOW_TERM_FORWARD(ADRealWide)
 #undef HOLDFAST_FLOW_TERM_FORWARD
 };

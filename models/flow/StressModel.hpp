@@ -58,6 +58,7 @@ public:
   virtual void cellDerived(const CellGeom &, const double *, const double *, double, double *) const {}
   HOLDFAST_STRESS_KERNELS(double, = 0)
   HOLDFAST_STRESS_KERNELS(ADReal, = 0)
+  HOLDFAST_STRESS_KERNELS(ADRealNarrow, = 0)
   HOLDFAST_STRESS_KERNELS(ADRealWide, = 0)
 };
 
@@ -82,6 +83,7 @@ public:
   }
   HOLDFAST_STRESS_FORWARD(double)
   HOLDFAST_STRESS_FORWARD(ADReal)
+  HOLDFAST_STRESS_FORWARD(ADRealNarrow)
   HOLDFAST_STRESS_FORWARD(ADRealWide)
 #undef HOLDFAST_STRESS_FORWARD
 };

@@ -142,9 +142,11 @@ PetscErrorCode Assembler::setUp() {
   }
   const int seeds = std::max({2 * (nc_ + (int)fluxGradients_.size()) + ng_, 2 * nc_ + nq_ * dim_ + 2 * ng_,
                               (int)(1 + maxNeighbours) * nc_ + ng_});
-  wide_ = seeds > kMaxDerivatives;
+  derivatives_ = seeds;
   PetscCall(PetscInfo(NULL, "holdfast: %d derivatives per local stencil, %s\n", seeds,
-                      wide_ ? "ADRealWide" : "ADReal"));
+                      seeds <= kNarrowDerivatives ? "ADRealNarrow"
+                      : seeds <= kMaxDerivatives  ? "ADReal"
+                                                  : "ADRealWide"));
 
   // Jacobian stencil of each owned cell: itself, its neighbours and theirs (sorted).
   stencil_.assign(n, {});
@@ -390,8 +392,9 @@ PetscErrorCode Assembler::residual(const StepContext &ctx, const PetscScalar *U,
 
 PetscErrorCode Assembler::jacobian(const StepContext &ctx, PetscReal shift, const PetscScalar *U,
                                    const PetscScalar *Udot, Mat J) {
-  if (wide_) return jacobianT<ADRealWide>(ctx, shift, U, Udot, J);
-  return jacobianT<ADReal>(ctx, shift, U, Udot, J);
+  if (derivatives_ <= kNarrowDerivatives) return jacobianT<ADRealNarrow>(ctx, shift, U, Udot, J);
+  if (derivatives_ <= kMaxDerivatives) return jacobianT<ADReal>(ctx, shift, U, Udot, J);
+  return jacobianT<ADRealWide>(ctx, shift, U, Udot, J);
 }
 
 template <class AD>
