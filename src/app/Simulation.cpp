@@ -299,8 +299,7 @@ PetscErrorCode Simulation::setUpSolver() {
                               NULL, drivers, 2, drivers[driver], &driver, NULL));
   PetscCall(PetscOptionsEList("-holdfast_predictor",
                               "First iterate of a step (implicit Euler, holdfast's BDF2, Crank-Nicolson): "
-                              "the last state, or its linear "
-                              "extrapolation from the last two",
+                              "the last state, or its linear extrapolation from the last two",
                               NULL, predictors, 2, predictors[predictor], &predictor, NULL));
   PetscCall(PetscOptionsEList(
       "-holdfast_globals_coupling",
