@@ -84,3 +84,11 @@ holdfast_mpi_test(hold verify_hold)
 # Benchmarks (not tests): the Jacobian's cost in residuals, for issue 13's target.
 add_executable(jacobian_cost bench/jacobian_cost.cpp)
 target_link_libraries(jacobian_cost PRIVATE holdfast_app)
+
+# `ctest -j2` runs two 1-rank tests side by side; a test that starts two ranks (or spawns mpiexec) takes both
+# slots, so no test runs oversubscribed beside another. The costs start the longest tests first.
+set_tests_properties(jacobian_2ranks tank_at_rest_2ranks dambreak_2ranks dambreak_3d_2ranks restart
+                     simple_vs_newton_2ranks partitioners_2ranks integrators_2ranks porous_2ranks
+                     porous_dambreak_3d_2ranks pressure_level_2ranks bingham_2ranks hold_2ranks PROPERTIES PROCESSORS 2)
+set_tests_properties(restart granular PROPERTIES COST 250)
+set_tests_properties(cavity_ghia hold hold_2ranks PROPERTIES COST 150)
