@@ -79,7 +79,9 @@ holdfast_test(verify_bingham verification/test_bingham.cpp)
 holdfast_mpi_test(bingham verify_bingham)
 
 holdfast_test(verify_hold verification/test_hold.cpp)
-holdfast_mpi_test(hold verify_hold)
+add_test(NAME hold COMMAND verify_hold WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+add_test(NAME hold_2ranks COMMAND ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe $<TARGET_FILE:verify_hold>
+         --gtest_filter=-*Sliding* WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # Benchmarks (not tests): the Jacobian's cost in residuals, for issue 13's target.
 add_executable(jacobian_cost bench/jacobian_cost.cpp)

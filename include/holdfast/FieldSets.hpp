@@ -25,6 +25,8 @@ public:
   // Changes Y so that X - Y (hence X - lambda Y for every lambda in (0, 1]) lies in every bounded field's
   // bounds; changed tells whether any entry moved.
   PetscErrorCode boundStep(Vec X, Vec Y, PetscBool *changed) const;
+  // The bounds of every entry, +-infinity where a field has none (the variational inequality's).
+  PetscErrorCode bounds(Vec lower, Vec upper) const;
 
 private:
   const Layout *layout_ = nullptr;

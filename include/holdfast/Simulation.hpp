@@ -76,6 +76,7 @@ private:
   static PetscErrorCode Monitor(TS, PetscInt, PetscReal, Vec, void *);
   static PetscErrorCode PostStep(TS);
   static PetscErrorCode NextStep(TS, Simulation *sim);
+  PetscErrorCode setVariableBounds(SNES snes);
   static PetscErrorCode ProjectIntoBounds(SNESLineSearch, Vec, Vec, PetscBool *, void *);
   static PetscErrorCode PartitionedStep(SNESLineSearch, Vec, Vec, PetscBool *, void *);
 
@@ -103,6 +104,9 @@ private:
   std::vector<std::string> checkpoints_; // written by this run, oldest first (the last two are kept)
   std::string lastCheckpoint_;
   double nextCheckpoint_ = 0, lastCheckpointWall_ = 0;
+  // The next step as NextStep planned it, before the end time clipped it: a checkpoint at the end keeps it,
+  // so a run extended to a later end continues with it, not with the end's sliver.
+  double plannedStep_ = 0;
   PetscInt restartStep_ = -1; // the step a restart continues from (its row is in series.csv already)
   double restartWall_ = 0;    // wall time of the runs before the restart [s]
   int stopSignal_ = 0;        // SIGTERM or SIGINT received: checkpoint and stop

@@ -204,8 +204,8 @@ PetscErrorCode Simulation::writeCheckpoint(PetscInt step, double time, double no
   clock.time = time;
   clock.step = step;
   PetscReal next;
-  PetscCall(TSGetTimeStep(ts_, &next));
-  clock.nextStep = next;
+  PetscCall(TSGetTimeStep(ts_, &next)); // IDA's next step, which it keeps there
+  clock.nextStep = plannedStep_ > 0 ? plannedStep_ : next;
   clock.nextOutput = nextOutput_;
   clock.wall = now - wallStart_;
   clock.snapshots = snapshots_;
@@ -333,7 +333,11 @@ PetscErrorCode Simulation::setUpSolver() {
     SNESLineSearch ls;
     PetscCall(TSGetSNES(ts_, &snes));
     PetscCall(SNESGetLineSearch(snes, &ls));
-    PetscCall(SNESLineSearchSetPreCheck(ls, partitioned ? PartitionedStep : ProjectIntoBounds, this));
+    PetscBool vi;
+    PetscCall(PetscObjectTypeCompareAny((PetscObject)snes, &vi, SNESVINEWTONRSLS, SNESVINEWTONSSLS, ""));
+    if (vi) PetscCall(setVariableBounds(snes));
+    if (partitioned || !vi)
+      PetscCall(SNESLineSearchSetPreCheck(ls, partitioned ? PartitionedStep : ProjectIntoBounds, this));
   }
   // Where Newton's unknown is the state at the end of the step; BDF2 extrapolates its own history, and
   // TSTHETA's midpoint form solves for the state inside the step.
@@ -383,6 +387,32 @@ PetscErrorCode Simulation::excludeAlgebraicFromErrorTest() {
   PetscCall(TSSetTolerances(ts_, atol, va, rtol, vr));
   PetscCall(VecDestroy(&va));
   PetscCall(VecDestroy(&vr));
+  return 0;
+}
+
+// With -snes_type vinewtonrsls or vinewtonssls the bounded fields' bounds make the step a variational
+// inequality: an entry at its bound whose equation pushes it out leaves Newton's system (reduced space) or
+// is complemented (semismooth), where clipping Newton's step would leave the rows that couple to it the
+// residual of the change it cut.
+PetscErrorCode Simulation::setVariableBounds(SNES snes) {
+  PetscBool rs, split;
+  KSP ksp;
+  PC pc;
+  PetscCall(PetscObjectTypeCompare((PetscObject)snes, SNESVINEWTONRSLS, &rs));
+  PetscCall(SNESGetKSP(snes, &ksp));
+  PetscCall(KSPGetPC(ksp, &pc));
+  PetscCall(PetscObjectTypeCompare((PetscObject)pc, PCFIELDSPLIT, &split));
+  PetscCheck(!(rs && split), comm_, PETSC_ERR_SUP,
+             "-snes_type vinewtonrsls solves on the free entries only, and -pc_type fieldsplit cannot split "
+             "that reduced system: use -snes_type vinewtonssls, or a preconditioner that does not split "
+             "fields (-pc_type lu -pc_factor_mat_solver_type mumps)");
+  Vec lower, upper;
+  PetscCall(VecDuplicate(U_, &lower));
+  PetscCall(VecDuplicate(U_, &upper));
+  PetscCall(fieldSets_.bounds(lower, upper));
+  PetscCall(SNESVISetVariableBounds(snes, lower, upper));
+  PetscCall(VecDestroy(&lower));
+  PetscCall(VecDestroy(&upper));
   return 0;
 }
 
@@ -633,13 +663,15 @@ PetscErrorCode Simulation::NextStep(TS ts, Simulation *sim) {
   if (std::string(adaptType) != TSADAPTNONE) { // error control (-ts_adapt_type basic): its step, clipped
     PetscReal next;
     PetscCall(TSGetTimeStep(ts, &next));
+    sim->plannedStep_ = next;
     PetscCall(TSSetTimeStep(ts, std::min(next, remaining)));
     return 0;
   }
   if (sim->opt_.cflMax <= 0) {
     // Fixed step: after a rejected step (TS retries at a quarter), grow back to the requested step by 20 % a
     // step.
-    PetscCall(TSSetTimeStep(ts, std::min(remaining, std::min(sim->opt_.timeStep, 1.2 * dt))));
+    sim->plannedStep_ = std::min(sim->opt_.timeStep, 1.2 * dt);
+    PetscCall(TSSetTimeStep(ts, std::min(remaining, sim->plannedStep_)));
     return 0;
   }
   // The next step aims at the Courant number cflMax, growing at most 20 %.
@@ -657,6 +689,7 @@ PetscErrorCode Simulation::NextStep(TS ts, Simulation *sim) {
   PetscCallMPI(MPI_Allreduce(&cfl, &gcfl, 1, MPI_DOUBLE, MPI_MAX, sim->comm_));
   double next = dt * std::min(1.2, gcfl > 0 ? sim->opt_.cflMax / gcfl : 1.2);
   if (sim->opt_.timeStepMax > 0) next = std::min(next, sim->opt_.timeStepMax);
+  sim->plannedStep_ = next;
   PetscCall(TSSetTimeStep(ts, std::min(next, remaining)));
   return 0;
 }
@@ -664,8 +697,10 @@ PetscErrorCode Simulation::NextStep(TS ts, Simulation *sim) {
 PetscErrorCode Simulation::Monitor(TS ts, PetscInt step, PetscReal time, Vec U, void *ctx) {
   auto *sim = static_cast<Simulation *>(ctx);
   PetscInt newton, krylov, rejected;
-  PetscReal dt;
-  PetscCall(TSGetTimeStep(ts, &dt));
+  PetscReal dt, tPrev;
+  PetscCall(TSGetTimeStep(ts, &dt)); // by now the next step's
+  PetscCall(TSGetPrevTime(ts, &tPrev));
+  if (step > 0) dt = time - tPrev; // the step just taken
   PetscCall(TSGetSNESIterations(ts, &newton));
   PetscCall(TSGetKSPIterations(ts, &krylov));
   if (sim->simple_) krylov += sim->simple_->krylovIterations();

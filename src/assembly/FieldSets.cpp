@@ -64,6 +64,18 @@ PetscErrorCode FieldSets::boundStep(Vec X, Vec Y, PetscBool *changed) const {
   return 0;
 }
 
+PetscErrorCode FieldSets::bounds(Vec lower, Vec upper) const {
+  PetscCall(VecSet(lower, PETSC_NINFINITY));
+  PetscCall(VecSet(upper, PETSC_INFINITY));
+  for (size_t f = 0; f < is_.size(); ++f) {
+    const FieldInfo &info = layout_->fields[f];
+    if (!info.bounded()) continue;
+    PetscCall(set(lower, (int)f, info.lower));
+    PetscCall(set(upper, (int)f, info.upper));
+  }
+  return 0;
+}
+
 PetscErrorCode ClipField(Vec X, IS is, double lower, double upper) {
   Vec xf;
   PetscInt n;

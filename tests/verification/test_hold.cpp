@@ -52,7 +52,7 @@ TEST(Hold, FlatCargoStaysAtRestWithItsWeightOnTheBottom) {
       test::Scene("-options_file " HOLDFAST_SOURCE_DIR "/cases/rolling-hold/hold.opts -dm_plex_filename " +
                   HoldMesh(32.26 / 68) +
                   " -frame_roll_amplitude 0 -holdfast_dt 0.05 -holdfast_time_end 2 -holdfast_output " + kOut +
-                  " -holdfast_output_interval 0 -snes_atol 1e-11");
+                  " -holdfast_output_interval 0");
   Mesh &mesh = sim->mesh();
   Assembler &as = sim->assembler();
   const int iv = test::FieldOffset(*sim, "velocity"), ip = test::FieldOffset(*sim, "pressure"),
@@ -96,6 +96,37 @@ TEST(Hold, FlatCargoStaysAtRestWithItsWeightOnTheBottom) {
   EXPECT_LT(global[1] / global[2], 1e-2);
   EXPECT_LT(std::fabs(v1 - v0) / v0, 1e-8);
   EXPECT_EQ(series.rows.back()[series.column("step")], 40);
+}
+
+TEST(Hold, SlidingCargoConvergesAtTheFullStep) {
+  // Case C3 (10 degrees over 15 s) on L/34 at dt = 0.1 s: the wet ore yields from 5.5 s on and slides
+  // towards the low side. The fractions' bounds are a variational inequality (hold.opts): where Newton's
+  // step was clipped at c = 0 instead, the air cells above the sliding ore kept a momentum residual no
+  // iterate removed: between 5.5 and 6.5 s five steps failed at 50 iterations and were retried smaller, and
+  // the 33 steps took 21.5 iterations each.
+  auto sim =
+      test::Scene("-options_file " HOLDFAST_SOURCE_DIR "/cases/rolling-hold/hold.opts -dm_plex_filename " +
+                  HoldMesh(32.26 / 34) +
+                  " -frame_roll_amplitude 10 -frame_roll_period 15 -holdfast_dt 0.1 -holdfast_time_end 6.5 "
+                  "-holdfast_output " +
+                  kOut + " -holdfast_output_interval 0");
+  const test::Table series = test::LoadTable(kOut + "/series.csv");
+  int rejected = 0, newton = 0;
+  for (const auto &row : series.rows) {
+    rejected += (int)row[series.column("rejected_steps")];
+    newton += (int)row[series.column("newton_its")];
+  }
+  const auto &first = series.rows.front(), &last = series.rows.back();
+  const double shift = last[series.column("soil_cog_x_m")] - first[series.column("soil_cog_x_m")];
+  const double volume = last[series.column("soil_volume_m3")] / first[series.column("soil_volume_m3")] - 1;
+  PetscPrintf(PETSC_COMM_WORLD,
+              "C3 on L/34 to 6.5 s: %d steps, %d rejected, %.2f Newton iterations a step, the cargo's centre "
+              "moved %.3f m, its volume by %.2e\n",
+              (int)series.rows.size() - 1, rejected, newton / (series.rows.size() - 1.0), shift, volume);
+  EXPECT_EQ(rejected, 0);
+  EXPECT_LT(newton, 7 * ((int)series.rows.size() - 1)); // measured 6.06 a step
+  EXPECT_GT(std::fabs(shift), 2.0);                     // measured 3.03 m: the cargo slides
+  EXPECT_LT(std::fabs(volume), 1e-4);                   // measured 7e-5: soil mist through the open top
 }
 
 namespace {
