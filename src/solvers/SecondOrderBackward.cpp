@@ -24,7 +24,7 @@ PetscErrorCode SecondOrderBackward::rate(double dt, Vec eulerRate, Vec *bdf2Rate
   *bdf2Rate = eulerRate;
   Vec previous = history_ ? history_->previous() : nullptr;
   if (!previous) return 0;
-  const double w = dt / history_->previousStep(), a = (1 + 2 * w) / (1 + w), b = w * w / (1 + w);
+  const double w = dt / history_->previousStep(), a = shiftFactor(dt), b = w * w / (1 + w);
   // a Euler's rate - (b / dt) (U(n) - U(n-1))
   PetscCall(VecAXPBYPCZ(work_, -b / dt, b / dt, 0.0, history_->last(), previous));
   PetscCall(VecAXPY(work_, a, eulerRate));
