@@ -176,6 +176,18 @@ rc, log = killed_at_checkpoint("ida", "ida-term", 2, signal.SIGTERM)
 check("ida: SIGTERM writes a checkpoint and names -holdfast_restart",
       rc != 0 and "-holdfast_restart" in log and last_checkpoint("ida-term") is not None, log)
 
+# A finished run extended to a later end: its last checkpoint keeps the step it planned, not the end's
+# clipped remainder, and series.csv's dt_s is the step each row took. 25 steps of 1e-4 s end 4e-19 s short
+# of 2.5e-3 s: the checkpoint used to keep that sliver as the next step, and the extension failed with it.
+fixed = ["-holdfast_cfl_max", "0", "-holdfast_dt", "1e-4", "-holdfast_checkpoint_interval", "2.5e-3"]
+rc, log = run("dam-break", "extend", extra=fixed + ["-holdfast_time_end", "2.5e-3"])
+rc2, log2 = run("dam-break", "extend", extra=fixed + ["-holdfast_time_end", "2.7e-3", "-holdfast_restart",
+                                                       last_checkpoint("extend") or "none"])
+table, _ = rows("extend")
+steps = [float(r[table[0].index("dt_s")]) for r in table[2:]]
+check(f"extended run: 27 steps of 1e-4 s (dt_s {steps})",
+      rc == rc2 == 0 and len(steps) == 27 and all(abs(d - 1e-4) < 1e-12 for d in steps), log + log2)
+
 # Bad restarts: a clear message and a non-zero exit.
 rc, log = run("dam-break", "bad", extra=["-holdfast_restart", "/nonexistent/checkpoint.h5"])
 check("missing checkpoint", rc != 0 and "cannot read the checkpoint" in log, log)
