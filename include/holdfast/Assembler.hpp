@@ -20,9 +20,15 @@ public:
   // U: local (ghosted) state array; Udot and F: arrays of global vectors (owned cells only).
   PetscErrorCode residual(const StepContext &ctx, const PetscScalar *U, const PetscScalar *Udot,
                           PetscScalar *F);
+  // J: the exact Jacobian; P (optional): a matrix made by createMatrix(&P, Stencil::OneRing), given the
+  // same derivatives where its pattern has them.
   PetscErrorCode jacobian(const StepContext &ctx, PetscReal shift, const PetscScalar *U,
-                          const PetscScalar *Udot, Mat J);
-  PetscErrorCode createMatrix(Mat *J);
+                          const PetscScalar *Udot, Mat J, Mat P = nullptr);
+  // Exact: the residual's whole stencil (two face rings). OneRing: a cell's rows keep the columns of the
+  // cell and its face neighbours only (and the globals'), a preconditioning matrix whose factors fill far
+  // less than the exact Jacobian's.
+  enum class Stencil { Exact, OneRing };
+  PetscErrorCode createMatrix(Mat *J, Stencil stencil = Stencil::Exact);
   // Leaves the cells' and the globals' couplings out of the Jacobian (a partitioned iteration: each Newton
   // step moves the cells with the globals frozen and the globals with the cells frozen).
   void decoupleGlobals(bool decouple) { decoupleGlobals_ = decouple; }
@@ -51,7 +57,7 @@ private:
   template <class AD> void gradientDerivatives(const PetscScalar *U, const StepContext &ctx);
   template <class AD>
   PetscErrorCode jacobianT(const StepContext &ctx, PetscReal shift, const PetscScalar *U,
-                           const PetscScalar *Udot, Mat J);
+                           const PetscScalar *Udot, Mat J, Mat P);
   const double *cellState(const PetscScalar *U, PetscInt c) const { return &U[localIndex_[c]]; }
   // G_ from a local state and the rates from a global vector's array (null: zero), on every rank
   PetscErrorCode loadGlobals(const PetscScalar *U, const PetscScalar *Udot);

@@ -63,6 +63,7 @@ public:
 private:
   PetscErrorCode setUpSection();
   PetscErrorCode setUpSolver();
+  PetscErrorCode createPreconditioningMatrix();
   PetscErrorCode excludeAlgebraicFromErrorTest();
   PetscErrorCode writeSnapshot(Vec U, double time);
   PetscErrorCode warnUnusedOptions() const;
@@ -90,6 +91,7 @@ private:
   TS ts_ = nullptr;
   Vec U_ = nullptr;
   Mat J_ = nullptr;
+  Mat P_ = nullptr; // -holdfast_pc_stencil one-ring: the preconditioning matrix (null: J_)
   FILE *csv_ = nullptr;
   int snapshot_ = 0;
   std::vector<std::pair<int, double>> snapshots_; // (index, time) of the snapshots written

@@ -26,6 +26,7 @@ Simulation::~Simulation() {
   TSDestroy(&ts_);
   VecDestroy(&U_);
   MatDestroy(&J_);
+  MatDestroy(&P_);
 }
 
 PetscErrorCode Simulation::setUp(MPI_Comm comm) {
@@ -267,13 +268,32 @@ PetscErrorCode Simulation::setUpSection() {
   return 0;
 }
 
+// The operator is always the exact Jacobian: a smaller preconditioning matrix changes the Krylov
+// iterations, never Newton's.
+PetscErrorCode Simulation::createPreconditioningMatrix() {
+  const char *stencils[] = {"exact", "one-ring"};
+  PetscInt stencil = 0;
+  PetscOptionsBegin(comm_, NULL, "Preconditioning matrix", "holdfast");
+  PetscCall(PetscOptionsEList("-holdfast_pc_stencil",
+                              "Stencil of the matrix the preconditioner is built from: the exact Jacobian "
+                              "(two face rings), or its one-ring part (the cell and its face neighbours, "
+                              "each second-ring entry summed into the neighbour it comes through), whose LU "
+                              "fills less; the operator stays exact, so -ksp_type preonly is then no exact "
+                              "solve",
+                              NULL, stencils, 2, stencils[stencil], &stencil, NULL));
+  PetscOptionsEnd();
+  if (stencil == 1) PetscCall(assembler_->createMatrix(&P_, Assembler::Stencil::OneRing));
+  return 0;
+}
+
 PetscErrorCode Simulation::setUpSolver() {
   PetscCall(SetSolverDefaults(physics_->layout()));
   PetscCall(TSCreate(comm_, &ts_));
   PetscCall(TSSetDM(ts_, mesh_.dm));
   PetscCall(TSSetType(ts_, TSBEULER));
   PetscCall(TSSetIFunction(ts_, NULL, IFunction, this));
-  PetscCall(TSSetIJacobian(ts_, J_, J_, IJacobian, this));
+  PetscCall(createPreconditioningMatrix());
+  PetscCall(TSSetIJacobian(ts_, J_, P_ ? P_ : J_, IJacobian, this));
   PetscCall(TSSetTime(ts_, 0.0));
   PetscCall(TSSetTimeStep(ts_, opt_.timeStep));
   PetscCall(TSSetMaxTime(ts_, opt_.timeEnd));
@@ -514,11 +534,14 @@ PetscErrorCode Simulation::evaluateJacobian(double t, double dt, double shift, V
   PetscCall(VecGetArrayRead(Ul, &u));
   PetscCall(VecGetArrayRead(Udot, &ud));
   StepContext sc{t, dt, fixedOperatorStep, nonlinearIteration};
-  PetscCall(assembler_->jacobian(sc, shift, u, ud, B));
+  if (P_ && A == J_ && B == P_)
+    PetscCall(assembler_->jacobian(sc, shift, u, ud, J_, P_));
+  else
+    PetscCall(assembler_->jacobian(sc, shift, u, ud, B));
   PetscCall(VecRestoreArrayRead(Udot, &ud));
   PetscCall(VecRestoreArrayRead(Ul, &u));
   PetscCall(DMRestoreLocalVector(dm, &Ul));
-  if (A != B) {
+  if (A != B && A != J_) { // a matrix-free operator (-snes_mf_operator)
     PetscCall(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
     PetscCall(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
   }

@@ -126,7 +126,7 @@ PetscErrorCode Simulation::runIda() {
   PetscCall(SNESCreate(comm_, &snes));
   // The named fields for PCFIELDSPLIT. The DM's SNES callbacks are now IDA's: the TS is not used again.
   PetscCall(SNESSetDM(snes, mesh_.dm));
-  PetscCall(SNESSetJacobian(snes, J_, J_, Jacobian, &c));
+  PetscCall(SNESSetJacobian(snes, J_, P_ ? P_ : J_, Jacobian, &c));
   PetscCall(SNESSetFromOptions(snes));
   if (physics_->layout().anyBounded()) {
     SNESLineSearch ls;

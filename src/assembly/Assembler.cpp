@@ -391,15 +391,15 @@ PetscErrorCode Assembler::residual(const StepContext &ctx, const PetscScalar *U,
 }
 
 PetscErrorCode Assembler::jacobian(const StepContext &ctx, PetscReal shift, const PetscScalar *U,
-                                   const PetscScalar *Udot, Mat J) {
-  if (derivatives_ <= kNarrowDerivatives) return jacobianT<ADRealNarrow>(ctx, shift, U, Udot, J);
-  if (derivatives_ <= kMaxDerivatives) return jacobianT<ADReal>(ctx, shift, U, Udot, J);
-  return jacobianT<ADRealWide>(ctx, shift, U, Udot, J);
+                                   const PetscScalar *Udot, Mat J, Mat P) {
+  if (derivatives_ <= kNarrowDerivatives) return jacobianT<ADRealNarrow>(ctx, shift, U, Udot, J, P);
+  if (derivatives_ <= kMaxDerivatives) return jacobianT<ADReal>(ctx, shift, U, Udot, J, P);
+  return jacobianT<ADRealWide>(ctx, shift, U, Udot, J, P);
 }
 
 template <class AD>
 PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, const PetscScalar *U,
-                                    const PetscScalar *Udot, Mat J) {
+                                    const PetscScalar *Udot, Mat J, Mat P) {
   PetscCall(loadGlobals(U, Udot));
   PetscCall(PetscLogEventBegin(kGradientAD, 0, 0, 0, 0));
   gradientDerivatives<AD>(U, ctx);
@@ -612,13 +612,15 @@ PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, con
   // The row blocks are laid out in the matrix's COO order: one copy, no searches.
   PetscCall(PetscLogEventBegin(kInsert, 0, 0, 0, 0));
   PetscCall(MatSetValuesCOO(J, rowBlock_.data(), INSERT_VALUES));
+  if (P) PetscCall(MatSetValuesCOO(P, rowBlock_.data(), INSERT_VALUES)); // its pattern sums the rest
   PetscCall(PetscLogEventEnd(kInsert, 0, 0, 0, 0));
   return 0;
 }
 
 // The pattern is given once in COO form, in the order of rowBlock_ (owned cell, its equation, the
-// stencil's cells, their unknowns), so that each Jacobian is a single MatSetValuesCOO.
-PetscErrorCode Assembler::createMatrix(Mat *J) {
+// stencil's cells, their unknowns), so that each Jacobian is a single MatSetValuesCOO. A one-ring matrix
+// has the same values with the columns outside the ring moved into the ring: COO sums repeated entries.
+PetscErrorCode Assembler::createMatrix(Mat *J, Stencil stencil) {
   DM dm = mesh_.dm;
   PetscCall(DMSetMatrixPreallocateSkip(dm, PETSC_TRUE));
   PetscCall(DMCreateMatrix(dm, J));
@@ -629,12 +631,22 @@ PetscErrorCode Assembler::createMatrix(Mat *J) {
   std::vector<PetscInt> I, Jc;
   I.reserve(rowBlock_.size());
   Jc.reserve(rowBlock_.size());
+  // A one-ring column: the cell itself, or its face neighbour; a cell of the second ring reaches c's rows
+  // through a neighbour's gradient, and its entries are summed into that neighbour's (constant and
+  // linear fields keep their image to first order).
+  auto ringColumn = [&](PetscInt c, PetscInt s) {
+    const std::vector<PetscInt> &nb = neighbours_[c];
+    if (stencil == Stencil::Exact || s == c || std::find(nb.begin(), nb.end(), s) != nb.end()) return s;
+    for (PetscInt m : nb)
+      if (std::find(neighbours_[m].begin(), neighbours_[m].end(), s) != neighbours_[m].end()) return m;
+    return c;
+  };
   for (PetscInt c : ownedCells_)
     for (int r = 0; r < nc_; ++r)
       for (PetscInt s : stencil_[c])
         for (int j = 0; j < nc_; ++j) {
           I.push_back(localIndex_[c] + r);
-          Jc.push_back(localIndex_[s] + j);
+          Jc.push_back(localIndex_[ringColumn(c, s)] + j);
         }
   // The global unknowns are no local dofs but on the first rank: their entries are given in global
   // numbering, the cells' translated to it.

@@ -214,3 +214,71 @@ TEST(Jacobian, MeanPressureLevelGlobalRowAndColumn) {
     EXPECT_LT(e, 1e-7);
   }
 }
+
+TEST(Jacobian, OneRingPreconditioningMatrixSumsTheSecondRingIntoTheFirst) {
+  // -holdfast_pc_stencil one-ring: the exact Jacobian stays the operator; the preconditioning matrix
+  // holds each row's entries on the cell and its face neighbours, with every second-ring entry added to
+  // the neighbour it reaches the row through. So each row sums, over each component's columns, to the
+  // exact Jacobian's sum, on the ring's pattern, and differs from the exact matrix elsewhere.
+  auto sim = test::Scene("-holdfast_physics granular -dm_plex_box_faces 12,8 -dm_plex_box_upper 0.6,0.2 "
+                         "-ic_soil_box 0,0.2,0,0.1 -ic_velocity 0.05,0.02 -granular_friction_angle 19.8 "
+                         "-granular_cohesion 10 -granular_displacement -bc_top_type outlet -holdfast_dt 1e-4 "
+                         "-holdfast_time_end 2e-4 -holdfast_output out/test_jacobian -ksp_type gmres "
+                         "-ksp_rtol 1e-10 -pc_type lu -pc_factor_mat_solver_type mumps "
+                         "-holdfast_pc_stencil one-ring",
+                         false);
+  TS ts = sim->ts();
+  Mat J, P;
+  ASSERT_EQ(TSGetIJacobian(ts, &J, &P, NULL, NULL), 0);
+  ASSERT_NE(J, P);
+  Vec U = sim->solution(), Udot, v, Jv, Pv;
+  VecDuplicate(U, &Udot);
+  VecDuplicate(U, &v);
+  VecDuplicate(U, &Jv);
+  VecDuplicate(U, &Pv);
+  VecSet(Udot, 0.0);
+  PetscReal t, dt;
+  TSGetTime(ts, &t);
+  TSGetTimeStep(ts, &dt);
+  ASSERT_EQ(Simulation::IJacobian(ts, t, U, Udot, 1.0 / dt, J, P, sim.get()), 0);
+  Assembler &as = sim->assembler();
+  const Mesh &mesh = sim->mesh();
+  const int nc = sim->physics().layout().components;
+  PetscReal nJ, nDiff;
+  for (int j = 0; j < nc; ++j) { // the columns of component j
+    VecSet(v, 0.0);
+    PetscScalar *a;
+    VecGetArray(v, &a);
+    for (PetscInt c = 0; c < mesh.numCells; ++c)
+      if (as.ownedIndex(c) >= 0) a[as.ownedIndex(c) + j] = 1.0;
+    VecRestoreArray(v, &a);
+    MatMult(J, v, Jv);
+    MatMult(P, v, Pv);
+    VecNorm(Jv, NORM_2, &nJ);
+    VecAXPY(Pv, -1.0, Jv);
+    VecNorm(Pv, NORM_2, &nDiff);
+    EXPECT_LT(nDiff, 1e-12 * nJ) << "component " << j;
+  }
+  PetscRandom rnd;
+  PetscRandomCreate(PETSC_COMM_WORLD, &rnd);
+  VecSetRandom(v, rnd);
+  PetscRandomDestroy(&rnd);
+  MatMult(J, v, Jv);
+  MatMult(P, v, Pv);
+  VecNorm(Jv, NORM_2, &nJ);
+  VecAXPY(Pv, -1.0, Jv);
+  VecNorm(Pv, NORM_2, &nDiff);
+  PetscPrintf(PETSC_COMM_WORLD, "one-ring matrix: |(J - P) v| / |J v| = %g for a random v\n", nDiff / nJ);
+  EXPECT_GT(nDiff, 1e-3 * nJ); // the second ring is there, and moved
+  double ring = 0;
+  for (PetscInt c = 0; c < mesh.numCells; ++c)
+    if (as.ownedIndex(c) >= 0) ring += (double)nc * nc * (1 + as.neighbours(c).size());
+  MPI_Allreduce(MPI_IN_PLACE, &ring, 1, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
+  MatInfo iJ, iP;
+  MatGetInfo(J, MAT_GLOBAL_SUM, &iJ);
+  MatGetInfo(P, MAT_GLOBAL_SUM, &iP);
+  PetscPrintf(PETSC_COMM_WORLD, "one-ring matrix: %g entries, exact Jacobian %g\n", iP.nz_used, iJ.nz_used);
+  EXPECT_EQ(iP.nz_used, ring);
+  EXPECT_GT(iJ.nz_used, 1.5 * ring);
+  for (Vec *w : {&Udot, &v, &Jv, &Pv}) VecDestroy(w);
+}
