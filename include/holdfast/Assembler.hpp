@@ -24,9 +24,9 @@ public:
   // same derivatives where its pattern has them.
   PetscErrorCode jacobian(const StepContext &ctx, PetscReal shift, const PetscScalar *U,
                           const PetscScalar *Udot, Mat J, Mat P = nullptr);
-  // Exact: the residual's whole stencil (two face rings). OneRing: a cell's rows keep the columns of the
-  // cell and its face neighbours only (and the globals'), a preconditioning matrix whose factors fill far
-  // less than the exact Jacobian's.
+  // Exact: the residual's whole stencil (two face rings). OneRing: a cell's rows on the columns of the cell
+  // and its face neighbours only (and the globals'), each second-ring entry summed into the neighbour it
+  // comes through: a preconditioning matrix whose factors fill far less than the exact Jacobian's.
   enum class Stencil { Exact, OneRing };
   PetscErrorCode createMatrix(Mat *J, Stencil stencil = Stencil::Exact);
   // Leaves the cells' and the globals' couplings out of the Jacobian (a partitioned iteration: each Newton
