@@ -21,7 +21,7 @@ public:
   PetscErrorCode residual(const StepContext &ctx, const PetscScalar *U, const PetscScalar *Udot,
                           PetscScalar *F);
   // J: the exact Jacobian; P (optional): a matrix made by createMatrix(&P, Stencil::OneRing), given the
-  // same derivatives where its pattern has them.
+  // same derivatives summed into its pattern.
   PetscErrorCode jacobian(const StepContext &ctx, PetscReal shift, const PetscScalar *U,
                           const PetscScalar *Udot, Mat J, Mat P = nullptr);
   // Exact: the residual's whole stencil (two face rings). OneRing: a cell's rows on the columns of the cell
