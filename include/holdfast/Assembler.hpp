@@ -21,14 +21,23 @@ public:
   PetscErrorCode residual(const StepContext &ctx, const PetscScalar *U, const PetscScalar *Udot,
                           PetscScalar *F);
   // J: the exact Jacobian; P (optional): a matrix made by createMatrix(&P, Stencil::OneRing), given the
-  // same derivatives summed into its pattern.
+  // same derivatives summed into its pattern. With the followers split off (splitFollowers), J and P are
+  // the leaders' matrices, whose follower rows are the identity, and followers (optional) is the
+  // followers' own.
   PetscErrorCode jacobian(const StepContext &ctx, PetscReal shift, const PetscScalar *U,
-                          const PetscScalar *Udot, Mat J, Mat P = nullptr);
+                          const PetscScalar *Udot, Mat J, Mat P = nullptr, Mat followers = nullptr);
   // Exact: the residual's whole stencil (two face rings). OneRing: a cell's rows on the columns of the cell
   // and its face neighbours only (and the globals'), each second-ring entry summed into the neighbour it
   // comes through: a preconditioning matrix whose factors fill far less than the exact Jacobian's.
   enum class Stencil { Exact, OneRing };
-  PetscErrorCode createMatrix(Mat *J, Stencil stencil = Stencil::Exact);
+  // Which entries a matrix holds: all; the leaders' (every field but the followers, FieldInfo::follower)
+  // among themselves and the followers' diagonal; or the followers' among themselves. A follower is read by
+  // no leader's equation, so the leaders' matrix misses nothing Newton needs while the followers are held.
+  enum class Part { All, Leaders, Followers };
+  PetscErrorCode createMatrix(Mat *J, Stencil stencil = Stencil::Exact, Part part = Part::All);
+  // The followers solved apart from the leaders: jacobian() then fills the Leaders and Followers parts, and
+  // checks that no leader's equation reads a follower.
+  void splitFollowers(bool split) { split_ = split; }
   // Leaves the cells' and the globals' couplings out of the Jacobian (a partitioned iteration: each Newton
   // step moves the cells with the globals frozen and the globals with the cells frozen).
   void decoupleGlobals(bool decouple) { decoupleGlobals_ = decouple; }
@@ -57,8 +66,13 @@ private:
   template <class AD> void gradientDerivatives(const PetscScalar *U, const StepContext &ctx);
   template <class AD>
   PetscErrorCode jacobianT(const StepContext &ctx, PetscReal shift, const PetscScalar *U,
-                           const PetscScalar *Udot, Mat J, Mat P);
+                           const PetscScalar *Udot); // into rowBlock_
   const double *cellState(const PetscScalar *U, PetscInt c) const { return &U[localIndex_[c]]; }
+  // Does a matrix of this part hold the entry of component r of a cell (or a global row, r < 0) and
+  // component j of a cell (or a global column, j < 0); same: the same cell and component.
+  bool holds(Part part, int r, int j, bool same) const;
+  PetscErrorCode checkFollowersUnread() const; // no leader's row depends on a follower
+  void holdFollowerRows();                     // the leaders' matrices' follower rows: the identity
   // G_ from a local state and the rates from a global vector's array (null: zero), on every rank
   PetscErrorCode loadGlobals(const PetscScalar *U, const PetscScalar *Udot);
 
@@ -73,6 +87,8 @@ private:
   // evaluation.
   int ng_ = 0;
   bool decoupleGlobals_ = false;
+  bool split_ = false;         // splitFollowers
+  std::vector<char> follower_; // per component: a follower's
   PetscInt gLocal_ = -1, gOwned_ = -1, gIndex_ = -1;
   std::vector<double> G_;
   std::vector<PetscInt> ownedCells_; // the owned cells in order: the rows of the global-coupling blocks

@@ -27,6 +27,8 @@ public:
   PetscErrorCode boundStep(Vec X, Vec Y, PetscBool *changed) const;
   // The bounds of every entry, +-infinity where a field has none (the variational inequality's).
   PetscErrorCode bounds(Vec lower, Vec upper) const;
+  // The entries of every follower field (FieldInfo::follower), sorted; the caller destroys it.
+  PetscErrorCode followers(IS *is) const;
 
 private:
   const Layout *layout_ = nullptr;

@@ -26,6 +26,9 @@ struct FieldInfo {
   std::string phaseSet; // the velocity/pressure set a field belongs to ("mixture")
   bool differential;    // has a time derivative: in the time-error test, differential for IDA
   double lower, upper;  // physical bounds of every component; Newton iterates are projected into them
+  // No other field's equation reads it (an Eulerian displacement that measures the motion and does not
+  // drive it): a step may solve it after the others, with them held (-holdfast_followers).
+  bool follower = false;
   bool global() const { return role == FieldRole::Global; }
   bool bounded() const {
     return lower > -std::numeric_limits<double>::infinity() ||
@@ -59,6 +62,13 @@ struct Layout {
   void bound(double lower, double upper) {
     fields.back().lower = lower;
     fields.back().upper = upper;
+  }
+  // Marks the field added last as a follower (FieldInfo::follower).
+  void follow() { fields.back().follower = true; }
+  bool anyFollower() const {
+    for (const FieldInfo &f : fields)
+      if (f.follower) return true;
+    return false;
   }
   int indexOf(const std::string &name) const {
     for (size_t f = 0; f < fields.size(); ++f)

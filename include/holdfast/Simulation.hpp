@@ -53,9 +53,13 @@ public:
   // fixedOperatorStep: see StepContext.
   PetscErrorCode evaluateResidual(double time, double dt, Vec U, Vec Udot, Vec F,
                                   double fixedOperatorStep = 0);
-  // dF/dU + shift dF/dUdot into B (A assembled too when it is another matrix).
+  // dF/dU + shift dF/dUdot into B (A assembled too when it is another matrix; either may be null), and the
+  // followers' part into followers (Assembler::Part::Followers; optional).
   PetscErrorCode evaluateJacobian(double time, double dt, double shift, Vec U, Vec Udot, Mat A, Mat B,
-                                  double fixedOperatorStep = 0, int nonlinearIteration = -1);
+                                  double fixedOperatorStep = 0, int nonlinearIteration = -1,
+                                  Mat followers = nullptr);
+  // Are the follower fields solved after each step's Newton solve (-holdfast_followers after)?
+  bool followersAfter() const { return followersAfter_; }
 
   static PetscErrorCode IFunction(TS, PetscReal, Vec, Vec, Vec, void *);
   static PetscErrorCode IJacobian(TS, PetscReal, Vec, Vec, PetscReal, Mat, Mat, void *);
@@ -63,7 +67,11 @@ public:
 private:
   PetscErrorCode setUpSection();
   PetscErrorCode setUpSolver();
-  PetscErrorCode createPreconditioningMatrix();
+  PetscErrorCode createMatrices();
+  PetscErrorCode chooseFollowers(bool monolithic);
+  PetscErrorCode setUpFollowerSolve();
+  PetscErrorCode solveFollowers(TS ts, double time, Vec X);
+  static PetscErrorCode PostStage(TS, PetscReal, PetscInt, Vec *);
   PetscErrorCode excludeAlgebraicFromErrorTest();
   PetscErrorCode writeSnapshot(Vec U, double time);
   PetscErrorCode warnUnusedOptions() const;
@@ -92,6 +100,13 @@ private:
   Vec U_ = nullptr;
   Mat J_ = nullptr;
   Mat P_ = nullptr; // -holdfast_pc_stencil one-ring: the preconditioning matrix (null: J_)
+  // -holdfast_followers after: J_ and P_ are the leaders' (Assembler::Part::Leaders); the followers' entries,
+  // their matrix on their own entries, and its linear solve (-followers_ksp_*).
+  bool followersAfter_ = false;
+  IS followerIS_ = nullptr;
+  Mat followerJ_ = nullptr, followerBlock_ = nullptr;
+  KSP followerKsp_ = nullptr;
+  PetscInt followerKrylov_ = 0; // the followers' Krylov iterations since the start
   FILE *csv_ = nullptr;
   int snapshot_ = 0;
   std::vector<std::pair<int, double>> snapshots_; // (index, time) of the snapshots written

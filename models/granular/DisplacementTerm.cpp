@@ -23,6 +23,7 @@ PetscErrorCode DisplacementTerm::create(MPI_Comm comm, Layout *layout, const Upw
   const int solid = layout->indexOf("solid_velocity");
   t->is_ = solid >= 0 ? layout->fields[solid].offset : -1;
   t->iu_ = layout->add("displacement", layout->dim, FieldRole::Displacement);
+  layout->follow(); // the rigid-plastic stress reads the strain rate, not the displacement
   *term = std::move(t);
   return 0;
 }

@@ -13,6 +13,7 @@ PetscErrorCode SolidVelocityTerm::create(MPI_Comm comm, Layout *layout, std::uni
   t->dim_ = layout->dim;
   t->iv_ = layout->fields[layout->find(FieldRole::Velocity)].offset;
   t->is_ = layout->add("solid_velocity", layout->dim, FieldRole::Auxiliary);
+  layout->follow(); // only the displacement reads it
   *term = std::move(t);
   return 0;
 }

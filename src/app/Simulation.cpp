@@ -27,6 +27,10 @@ Simulation::~Simulation() {
   VecDestroy(&U_);
   MatDestroy(&J_);
   MatDestroy(&P_);
+  MatDestroy(&followerJ_);
+  MatDestroy(&followerBlock_);
+  KSPDestroy(&followerKsp_);
+  ISDestroy(&followerIS_);
 }
 
 PetscErrorCode Simulation::setUp(MPI_Comm comm) {
@@ -101,7 +105,6 @@ PetscErrorCode Simulation::setUp(MPI_Comm comm) {
   PetscCall(fieldSets_.create(mesh_.dm, physics_->layout()));
   assembler_ = std::make_unique<Assembler>(mesh_, *physics_);
   PetscCall(assembler_->setUp());
-  PetscCall(assembler_->createMatrix(&J_));
 
   PetscCall(DMCreateGlobalVector(mesh_.dm, &U_));
   PetscCall(PetscObjectSetName((PetscObject)U_, "state"));
@@ -268,9 +271,10 @@ PetscErrorCode Simulation::setUpSection() {
   return 0;
 }
 
-// The operator is always the exact Jacobian: a smaller preconditioning matrix changes the Krylov
-// iterations, never Newton's.
-PetscErrorCode Simulation::createPreconditioningMatrix() {
+// Newton's matrix, J_, and the preconditioning matrix P_ when it is another. The operator is always the
+// exact Jacobian (of the leaders, with the followers after the step): a smaller preconditioning matrix
+// changes the Krylov iterations, never Newton's.
+PetscErrorCode Simulation::createMatrices() {
   const char *stencils[] = {"exact", "one-ring"};
   PetscInt stencil = 0;
   PetscOptionsBegin(comm_, NULL, "Preconditioning matrix", "holdfast");
@@ -282,33 +286,113 @@ PetscErrorCode Simulation::createPreconditioningMatrix() {
                               "solve",
                               NULL, stencils, 2, stencils[stencil], &stencil, NULL));
   PetscOptionsEnd();
-  if (stencil == 1) PetscCall(assembler_->createMatrix(&P_, Assembler::Stencil::OneRing));
+  const Assembler::Part part = followersAfter_ ? Assembler::Part::Leaders : Assembler::Part::All;
+  PetscCall(assembler_->createMatrix(&J_, Assembler::Stencil::Exact, part));
+  if (stencil == 1) PetscCall(assembler_->createMatrix(&P_, Assembler::Stencil::OneRing, part));
+  return 0;
+}
+
+// A field no other equation reads need not be in Newton's system: each step solves the others with it
+// held, then it alone, with the others at their new values. Its equation is linear in itself (the
+// displacement's transport by a given velocity, the elliptic solid velocity), so that is one linear solve.
+PetscErrorCode Simulation::chooseFollowers(bool monolithic) {
+  const char *modes[] = {"after", "coupled"};
+  PetscInt mode = 0;
+  PetscBool set;
+  PetscOptionsBegin(comm_, NULL, "Followers", "holdfast");
+  PetscCall(PetscOptionsEList(
+      "-holdfast_followers",
+      "Fields no other equation reads (the Eulerian displacement, its elliptic solid velocity): solved after "
+      "each step's Newton solve of the others, with them held, in one linear solve (-followers_ksp_*, "
+      "-followers_pc_*); or coupled in Newton's system. After needs the monolithic driver on TS's "
+      "implicit Euler step (or holdfast's BDF2 on it); elsewhere they are coupled",
+      NULL, modes, 2, modes[mode], &mode, &set));
+  PetscOptionsEnd();
+  char tsType[64] = TSBEULER;
+  PetscCall(PetscOptionsGetString(NULL, NULL, "-ts_type", tsType, sizeof tsType, NULL));
+  const bool possible = monolithic && !opt_.ida && std::string(tsType) == TSBEULER;
+  const bool any = physics_->layout().anyFollower();
+  PetscCheck(!(set && mode == 0 && any && !possible), comm_, PETSC_ERR_ARG_INCOMP,
+             "-holdfast_followers after needs the monolithic driver on TS's implicit Euler step "
+             "(-holdfast_integrator ts or bdf2, no -ts_type but beuler): use -holdfast_followers coupled");
+  followersAfter_ = mode == 0 && any && possible;
+  assembler_->splitFollowers(followersAfter_);
+  return 0;
+}
+
+PetscErrorCode Simulation::setUpFollowerSolve() {
+  PetscCall(fieldSets_.followers(&followerIS_));
+  PetscCall(assembler_->createMatrix(&followerJ_, Assembler::Stencil::Exact, Assembler::Part::Followers));
+  PetscCall(KSPCreate(comm_, &followerKsp_));
+  PetscCall(KSPSetOptionsPrefix(followerKsp_, "followers_"));
+  PetscCall(KSPSetType(followerKsp_, KSPGMRES));
+  PetscCall(KSPSetTolerances(followerKsp_, 1e-8, PETSC_DEFAULT, PETSC_DEFAULT, 200));
+  PetscCall(KSPSetFromOptions(followerKsp_));
+  PetscCall(TSSetPostStage(ts_, PostStage));
+  return 0;
+}
+
+// After the step's Newton solve converged on the leaders, with the followers held at the step's first
+// iterate: the followers' rows at that state, F(X), and their own block of the Jacobian, A, give their
+// value X - A^-1 F(X), exactly, as their equations are linear in them. A failed solve fails the step.
+PetscErrorCode Simulation::PostStage(TS ts, PetscReal t, PetscInt, Vec *Y) {
+  Simulation *sim;
+  PetscCall(TSGetApplicationContext(ts, &sim));
+  PetscCall(sim->solveFollowers(ts, t, Y[0]));
+  return 0;
+}
+
+PetscErrorCode Simulation::solveFollowers(TS ts, double t, Vec X) {
+  SNES snes;
+  SNESConvergedReason converged;
+  PetscCall(TSGetSNES(ts, &snes));
+  PetscCall(SNESGetConvergedReason(snes, &converged));
+  if (converged < 0) return 0; // the step is rejected anyway
+  Vec U0, euler, F, Ff, Xf, step;
+  PetscReal dt;
+  PetscCall(TSGetSolution(ts, &U0)); // still the step's start
+  PetscCall(TSGetTimeStep(ts, &dt));
+  PetscCall(DMGetGlobalVector(mesh_.dm, &euler));
+  PetscCall(DMGetGlobalVector(mesh_.dm, &F));
+  PetscCall(VecWAXPY(euler, -1.0, U0, X));
+  PetscCall(VecScale(euler, 1.0 / dt));
+  Vec rate = euler;
+  double shift = 1.0 / dt;
+  if (bdf2_.active()) {
+    PetscCall(bdf2_.rate(dt, euler, &rate));
+    shift *= bdf2_.shiftFactor(dt);
+  }
+  PetscCall(evaluateResidual(t, dt, X, rate, F, operatorStep_));
+  PetscCall(evaluateJacobian(t, dt, shift, X, rate, nullptr, nullptr, operatorStep_, -1, followerJ_));
+  PetscCall(MatCreateSubMatrix(followerJ_, followerIS_, followerIS_,
+                               followerBlock_ ? MAT_REUSE_MATRIX : MAT_INITIAL_MATRIX, &followerBlock_));
+  PetscCall(KSPSetOperators(followerKsp_, followerBlock_, followerBlock_));
+  PetscCall(MatCreateVecs(followerBlock_, &step, NULL));
+  PetscCall(VecGetSubVector(F, followerIS_, &Ff));
+  PetscCall(KSPSolve(followerKsp_, Ff, step));
+  PetscCall(VecRestoreSubVector(F, followerIS_, &Ff));
+  KSPConvergedReason reason;
+  PetscInt its;
+  PetscCall(KSPGetConvergedReason(followerKsp_, &reason));
+  PetscCall(KSPGetIterationNumber(followerKsp_, &its));
+  followerKrylov_ += its;
+  if (reason < 0) {
+    PetscCall(PetscInfo(ts, "holdfast: the followers' linear solve failed (%s): the step is rejected\n",
+                        KSPConvergedReasons[reason]));
+    PetscCall(SNESSetConvergedReason(snes, SNES_DIVERGED_LINEAR_SOLVE));
+  } else {
+    PetscCall(VecGetSubVector(X, followerIS_, &Xf));
+    PetscCall(VecAXPY(Xf, -1.0, step));
+    PetscCall(VecRestoreSubVector(X, followerIS_, &Xf));
+  }
+  PetscCall(VecDestroy(&step));
+  PetscCall(DMRestoreGlobalVector(mesh_.dm, &F));
+  PetscCall(DMRestoreGlobalVector(mesh_.dm, &euler));
   return 0;
 }
 
 PetscErrorCode Simulation::setUpSolver() {
   PetscCall(SetSolverDefaults(physics_->layout()));
-  PetscCall(TSCreate(comm_, &ts_));
-  PetscCall(TSSetDM(ts_, mesh_.dm));
-  PetscCall(TSSetType(ts_, TSBEULER));
-  PetscCall(TSSetIFunction(ts_, NULL, IFunction, this));
-  PetscCall(createPreconditioningMatrix());
-  PetscCall(TSSetIJacobian(ts_, J_, P_ ? P_ : J_, IJacobian, this));
-  PetscCall(TSSetTime(ts_, 0.0));
-  PetscCall(TSSetTimeStep(ts_, opt_.timeStep));
-  PetscCall(TSSetMaxTime(ts_, opt_.timeEnd));
-  PetscCall(TSSetMaxSteps(ts_, opt_.maxSteps));
-  PetscCall(TSSetExactFinalTime(ts_, TS_EXACTFINALTIME_MATCHSTEP));
-  PetscCall(TSSetMaxSNESFailures(ts_, -1)); // a failed Newton solve rejects the step; TSAdapt retries smaller
-  PetscCall(TSSetErrorIfStepFails(ts_, PETSC_FALSE)); // run() reports it, after saving the last good state
-  PetscCall(TSMonitorSet(ts_, Monitor, this, NULL));
-  PetscCall(TSSetPostStep(ts_, PostStep));
-  PetscCall(TSSetApplicationContext(ts_, this));
-  TSAdapt adapt;
-  PetscCall(TSGetAdapt(ts_, &adapt));
-  PetscCall(TSAdaptSetType(adapt, TSADAPTNONE));
-  PetscCall(TSSetFromOptions(ts_));
-  PetscCall(excludeAlgebraicFromErrorTest());
   const char *drivers[] = {"monolithic", "simple"}, *predictors[] = {"none", "linear"},
              *couplings[] = {"monolithic", "partitioned"};
   PetscInt driver = 0, predictor = 1, coupling = 0;
@@ -332,6 +416,29 @@ PetscErrorCode Simulation::setUpSolver() {
                              "(the thesis' 0.025) [-]",
                              NULL, relaxation, &relaxation, NULL));
   PetscOptionsEnd();
+  PetscCall(chooseFollowers(driver == 0));
+  PetscCall(TSCreate(comm_, &ts_));
+  PetscCall(TSSetDM(ts_, mesh_.dm));
+  PetscCall(TSSetType(ts_, TSBEULER));
+  PetscCall(TSSetIFunction(ts_, NULL, IFunction, this));
+  PetscCall(createMatrices());
+  PetscCall(TSSetIJacobian(ts_, J_, P_ ? P_ : J_, IJacobian, this));
+  PetscCall(TSSetTime(ts_, 0.0));
+  PetscCall(TSSetTimeStep(ts_, opt_.timeStep));
+  PetscCall(TSSetMaxTime(ts_, opt_.timeEnd));
+  PetscCall(TSSetMaxSteps(ts_, opt_.maxSteps));
+  PetscCall(TSSetExactFinalTime(ts_, TS_EXACTFINALTIME_MATCHSTEP));
+  PetscCall(TSSetMaxSNESFailures(ts_, -1)); // a failed Newton solve rejects the step; TSAdapt retries smaller
+  PetscCall(TSSetErrorIfStepFails(ts_, PETSC_FALSE)); // run() reports it, after saving the last good state
+  PetscCall(TSMonitorSet(ts_, Monitor, this, NULL));
+  PetscCall(TSSetPostStep(ts_, PostStep));
+  PetscCall(TSSetApplicationContext(ts_, this));
+  TSAdapt adapt;
+  PetscCall(TSGetAdapt(ts_, &adapt));
+  PetscCall(TSAdaptSetType(adapt, TSADAPTNONE));
+  PetscCall(TSSetFromOptions(ts_));
+  PetscCall(excludeAlgebraicFromErrorTest());
+  if (followersAfter_) PetscCall(setUpFollowerSolve());
   const bool partitioned = coupling == 1;
   PetscCheck(!partitioned || physics_->layout().globals > 0, comm_, PETSC_ERR_ARG_INCOMP,
              "-holdfast_globals_coupling partitioned: this scene has no global unknowns");
@@ -503,6 +610,7 @@ PetscErrorCode Simulation::IFunction(TS ts, PetscReal t, Vec U, Vec Udot, Vec F,
   Vec rate = Udot; // Euler's, or BDF2's from it
   if (sim->bdf2_.active()) PetscCall(sim->bdf2_.rate(dt, Udot, &rate));
   PetscCall(sim->evaluateResidual(t, dt, U, rate, F, sim->operatorStep_));
+  if (sim->followersAfter_) PetscCall(VecISSet(F, sim->followerIS_, 0.0)); // held: solved after the step
   return 0;
 }
 
@@ -525,7 +633,7 @@ PetscErrorCode Simulation::IJacobian(TS ts, PetscReal t, Vec U, Vec Udot, PetscR
 }
 
 PetscErrorCode Simulation::evaluateJacobian(double t, double dt, double shift, Vec U, Vec Udot, Mat A, Mat B,
-                                            double fixedOperatorStep, int nonlinearIteration) {
+                                            double fixedOperatorStep, int nonlinearIteration, Mat followers) {
   DM dm = mesh_.dm;
   Vec Ul;
   PetscCall(DMGetLocalVector(dm, &Ul));
@@ -535,13 +643,13 @@ PetscErrorCode Simulation::evaluateJacobian(double t, double dt, double shift, V
   PetscCall(VecGetArrayRead(Udot, &ud));
   StepContext sc{t, dt, fixedOperatorStep, nonlinearIteration};
   if (P_ && A == J_ && B == P_)
-    PetscCall(assembler_->jacobian(sc, shift, u, ud, J_, P_));
+    PetscCall(assembler_->jacobian(sc, shift, u, ud, J_, P_, followers));
   else
-    PetscCall(assembler_->jacobian(sc, shift, u, ud, B));
+    PetscCall(assembler_->jacobian(sc, shift, u, ud, B, nullptr, followers));
   PetscCall(VecRestoreArrayRead(Udot, &ud));
   PetscCall(VecRestoreArrayRead(Ul, &u));
   PetscCall(DMRestoreLocalVector(dm, &Ul));
-  if (A != B && A != J_) { // a matrix-free operator (-snes_mf_operator)
+  if (A && A != B && A != J_) { // a matrix-free operator (-snes_mf_operator)
     PetscCall(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
     PetscCall(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
   }
@@ -727,6 +835,7 @@ PetscErrorCode Simulation::Monitor(TS ts, PetscInt step, PetscReal time, Vec U, 
   PetscCall(TSGetSNESIterations(ts, &newton));
   PetscCall(TSGetKSPIterations(ts, &krylov));
   if (sim->simple_) krylov += sim->simple_->krylovIterations();
+  krylov += sim->followerKrylov_;
   PetscCall(TSGetStepRejections(ts, &rejected)); // by the error control or a failed nonlinear solve
   TSConvergedReason reason;
   PetscCall(TSGetConvergedReason(ts, &reason));

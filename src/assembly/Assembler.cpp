@@ -101,6 +101,9 @@ PetscErrorCode Assembler::setUp() {
     if (mesh_.level[c] == 0) ownedIndex_[c] = goff - rstart;
   }
   ng_ = phys_.layout().globals;
+  follower_.assign(nc_, 0);
+  for (const FieldInfo &fi : phys_.layout().fields)
+    for (int k = 0; k < fi.components && !fi.global(); ++k) follower_[fi.offset + k] = fi.follower;
   neighbours_.assign(n, {});
   minv_.assign((size_t)n * nq_ * dim_ * dim_, 0.0);
   dQOffset_.assign(n + 1, 0);
@@ -391,15 +394,89 @@ PetscErrorCode Assembler::residual(const StepContext &ctx, const PetscScalar *U,
 }
 
 PetscErrorCode Assembler::jacobian(const StepContext &ctx, PetscReal shift, const PetscScalar *U,
-                                   const PetscScalar *Udot, Mat J, Mat P) {
-  if (derivatives_ <= kNarrowDerivatives) return jacobianT<ADRealNarrow>(ctx, shift, U, Udot, J, P);
-  if (derivatives_ <= kMaxDerivatives) return jacobianT<ADReal>(ctx, shift, U, Udot, J, P);
-  return jacobianT<ADRealWide>(ctx, shift, U, Udot, J, P);
+                                   const PetscScalar *Udot, Mat J, Mat P, Mat followers) {
+  if (derivatives_ <= kNarrowDerivatives)
+    PetscCall(jacobianT<ADRealNarrow>(ctx, shift, U, Udot));
+  else if (derivatives_ <= kMaxDerivatives)
+    PetscCall(jacobianT<ADReal>(ctx, shift, U, Udot));
+  else
+    PetscCall(jacobianT<ADRealWide>(ctx, shift, U, Udot));
+  // The row blocks are laid out in the matrices' COO order: one copy each, no searches.
+  PetscCall(PetscLogEventBegin(kInsert, 0, 0, 0, 0));
+  if (split_) PetscCall(checkFollowersUnread());
+  if (followers) PetscCall(MatSetValuesCOO(followers, rowBlock_.data(), INSERT_VALUES));
+  if (split_ && (J || P)) holdFollowerRows();
+  if (J) PetscCall(MatSetValuesCOO(J, rowBlock_.data(), INSERT_VALUES));
+  if (P) PetscCall(MatSetValuesCOO(P, rowBlock_.data(), INSERT_VALUES)); // its pattern sums the rest
+  PetscCall(PetscLogEventEnd(kInsert, 0, 0, 0, 0));
+  return 0;
+}
+
+bool Assembler::holds(Part part, int r, int j, bool same) const {
+  const bool fr = r >= 0 && follower_[r], fj = j >= 0 && follower_[j];
+  switch (part) {
+  case Part::All:
+    return true;
+  case Part::Leaders:
+    return (!fr && !fj) || (fr && same);
+  case Part::Followers:
+    return fr && fj;
+  }
+  return true;
+}
+
+PetscErrorCode Assembler::checkFollowersUnread() const {
+  const Layout &L = phys_.layout();
+  auto fieldOf = [&](int k) -> const char * {
+    for (const FieldInfo &fi : L.fields)
+      if (!fi.global() && k >= fi.offset && k < fi.offset + fi.components) return fi.name.c_str();
+    return "?";
+  };
+  int row = -2, col = -1; // a leader row (-1: a global's) that reads follower component col
+  for (PetscInt c : ownedCells_) {
+    const size_t width = stencil_[c].size() * nc_;
+    const double *rows = &rowBlock_[rowOffset_[c]];
+    for (int r = 0; r < nc_ && row < -1; ++r)
+      for (size_t e = 0; e < width && !follower_[r]; ++e)
+        if (follower_[e % nc_] && rows[r * width + e] != 0.0) {
+          row = r;
+          col = (int)(e % nc_);
+          break;
+        }
+  }
+  const double *globalRow = &rowBlock_[globalCoupling_ + ownedCells_.size() * nc_ * ng_];
+  for (size_t e = 0; e < globalStencilOffset_.back() && row < -1; ++e)
+    if (follower_[e % nc_] && globalRow[e] != 0.0) {
+      row = -1;
+      col = (int)(e % nc_);
+    }
+  PetscCheck(
+      row < -1, PETSC_COMM_SELF, PETSC_ERR_ARG_INCOMP,
+      "Field %s is a follower (solved after the others in each step), but the equation of %s reads it: "
+      "-holdfast_followers coupled, or the model must not mark it a follower",
+      fieldOf(col), row >= 0 ? fieldOf(row) : "the global unknowns");
+  return 0;
+}
+
+void Assembler::holdFollowerRows() {
+  double *cellGlobal = &rowBlock_[globalCoupling_];
+  for (size_t o = 0; o < ownedCells_.size(); ++o) {
+    const PetscInt c = ownedCells_[o];
+    const std::vector<PetscInt> &st = stencil_[c];
+    const size_t width = st.size() * nc_, p = std::lower_bound(st.begin(), st.end(), c) - st.begin();
+    double *rows = &rowBlock_[rowOffset_[c]];
+    for (int r = 0; r < nc_; ++r) {
+      if (!follower_[r]) continue;
+      std::fill(rows + r * width, rows + (r + 1) * width, 0.0);
+      rows[r * width + p * nc_ + r] = 1.0;
+      std::fill(cellGlobal + (o * nc_ + r) * ng_, cellGlobal + (o * nc_ + r + 1) * ng_, 0.0);
+    }
+  }
 }
 
 template <class AD>
 PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, const PetscScalar *U,
-                                    const PetscScalar *Udot, Mat J, Mat P) {
+                                    const PetscScalar *Udot) {
   PetscCall(loadGlobals(U, Udot));
   PetscCall(PetscLogEventBegin(kGradientAD, 0, 0, 0, 0));
   gradientDerivatives<AD>(U, ctx);
@@ -609,18 +686,13 @@ PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, con
     for (int j = 0; j < nc_; ++j) row[p * nc_ + j] = Fad[ip].dx(j);
   }
   if (decoupleGlobals_) std::fill(cellGlobal, globalGlobal, 0.0);
-  // The row blocks are laid out in the matrix's COO order: one copy, no searches.
-  PetscCall(PetscLogEventBegin(kInsert, 0, 0, 0, 0));
-  PetscCall(MatSetValuesCOO(J, rowBlock_.data(), INSERT_VALUES));
-  if (P) PetscCall(MatSetValuesCOO(P, rowBlock_.data(), INSERT_VALUES)); // its pattern sums the rest
-  PetscCall(PetscLogEventEnd(kInsert, 0, 0, 0, 0));
   return 0;
 }
 
 // The pattern is given once in COO form, in the order of rowBlock_ (owned cell, its equation, the
 // stencil's cells, their unknowns), so that each Jacobian is a single MatSetValuesCOO. A one-ring matrix
 // has the same values with the columns outside the ring moved into the ring: COO sums repeated entries.
-PetscErrorCode Assembler::createMatrix(Mat *J, Stencil stencil) {
+PetscErrorCode Assembler::createMatrix(Mat *J, Stencil stencil, Part part) {
   DM dm = mesh_.dm;
   PetscCall(DMSetMatrixPreallocateSkip(dm, PETSC_TRUE));
   PetscCall(DMCreateMatrix(dm, J));
@@ -629,8 +701,10 @@ PetscErrorCode Assembler::createMatrix(Mat *J, Stencil stencil) {
   PetscCall(DMGetLocalToGlobalMapping(dm, &l2g));
   PetscCall(MatSetLocalToGlobalMapping(*J, l2g, l2g));
   std::vector<PetscInt> I, Jc;
+  std::vector<char> held; // per entry: does this part hold it (COO ignores negative indices)
   I.reserve(rowBlock_.size());
   Jc.reserve(rowBlock_.size());
+  held.reserve(rowBlock_.size());
   // A one-ring column: the cell itself, or its face neighbour; a cell of the second ring reaches c's rows
   // through a neighbour's gradient, and its entries are summed into that neighbour's (constant and
   // linear fields keep their image to first order).
@@ -645,8 +719,10 @@ PetscErrorCode Assembler::createMatrix(Mat *J, Stencil stencil) {
     for (int r = 0; r < nc_; ++r)
       for (PetscInt s : stencil_[c])
         for (int j = 0; j < nc_; ++j) {
+          const PetscInt col = ringColumn(c, s);
           I.push_back(localIndex_[c] + r);
-          Jc.push_back(localIndex_[ringColumn(c, s)] + j);
+          Jc.push_back(localIndex_[col] + j);
+          held.push_back(holds(part, r, j, col == c && j == r));
         }
   // The global unknowns are no local dofs but on the first rank: their entries are given in global
   // numbering, the cells' translated to it.
@@ -660,6 +736,7 @@ PetscErrorCode Assembler::createMatrix(Mat *J, Stencil stencil) {
       for (int k = 0; k < ng_; ++k) {
         I.push_back(cellDofs[r]);
         Jc.push_back(gIndex_ + k);
+        held.push_back(holds(part, r, -1, false));
       }
   }
   for (size_t o = 0; o < ownedCells_.size(); ++o) { // the columns of the cell's part of the global rows
@@ -669,18 +746,22 @@ PetscErrorCode Assembler::createMatrix(Mat *J, Stencil stencil) {
       for (int j = 0; j < nc_; ++j) dofs[s * nc_ + j] = localIndex_[st[s]] + j;
     PetscCall(ISLocalToGlobalMappingApply(l2g, (PetscInt)dofs.size(), dofs.data(), dofs.data()));
     for (int g = 0; g < ng_; ++g)
-      for (PetscInt d : dofs) {
+      for (size_t e = 0; e < dofs.size(); ++e) {
         I.push_back(gIndex_ + g);
-        Jc.push_back(d);
+        Jc.push_back(dofs[e]);
+        held.push_back(holds(part, -1, (int)(e % nc_), false));
       }
   }
   for (int g = 0; g < ng_; ++g) // each rank's part of the globals' own block; COO adds the parts
     for (int l = 0; l < ng_; ++l) {
       I.push_back(gIndex_ + g);
       Jc.push_back(gIndex_ + l);
+      held.push_back(holds(part, -1, -1, g == l));
     }
   PetscCheck(I.size() == rowBlock_.size(), PETSC_COMM_SELF, PETSC_ERR_PLIB,
              "COO pattern and row blocks differ");
+  for (size_t e = 0; e < I.size(); ++e)
+    if (!held[e]) I[e] = -1;
   PetscCall(MatSetPreallocationCOO(*J, (PetscCount)I.size(), I.data(), Jc.data()));
   // Assembled with explicit zeros, so that the pattern is there before the first Jacobian (coloring).
   std::vector<PetscScalar> zeros(I.size(), 0.0);

@@ -22,6 +22,15 @@ PetscErrorCode FieldSets::create(DM dm, const Layout &layout) {
   return 0;
 }
 
+PetscErrorCode FieldSets::followers(IS *is) const {
+  std::vector<IS> parts;
+  for (size_t f = 0; f < is_.size(); ++f)
+    if (layout_->fields[f].follower) parts.push_back(is_[f]);
+  PetscCall(ISConcatenate(PetscObjectComm((PetscObject)is_[0]), (PetscInt)parts.size(), parts.data(), is));
+  PetscCall(ISSort(*is));
+  return 0;
+}
+
 PetscErrorCode FieldSets::set(Vec v, int field, PetscScalar value) const {
   PetscCall(VecISSet(v, is_[field], value));
   return 0;

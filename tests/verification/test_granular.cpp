@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <string>
 #include <vector>
 
 using namespace holdfast;
@@ -124,6 +126,54 @@ TEST(Granular, EllipticSolidVelocityRemovesTheSurfaceStrain) {
               "largest surface strain norm: carried by c_S v %.3f, by the elliptic v^S %.3f\n", surface[0],
               surface[1]);
   EXPECT_LT(surface[1], 0.5 * surface[0]);
+}
+
+TEST(Granular, DisplacementSolvedAfterEachStepIsTheCoupledSolution) {
+  // The displacement is read by no other equation (a follower): by default each step solves Newton's
+  // system without it, then it alone, in one linear solve with the new velocity (-holdfast_followers
+  // after). That is the same discrete solution as the coupled solve: the Bui collapse on 30 x 10 cells for
+  // 20 steps of 1e-3 s, both to Newton's 1e-10 and the followers' 1e-12, every field of every cell.
+  const char *modes[] = {"after", "coupled"};
+  std::vector<double> state[2];
+  std::unique_ptr<Simulation> sims[2];
+  for (int k = 0; k < 2; ++k) {
+    sims[k] = test::Scene("-options_file " HOLDFAST_SOURCE_DIR "/cases/granular-collapse/scene.opts "
+                          "-dm_plex_box_faces 30,10 -holdfast_dt 1e-3 -holdfast_time_end 0.02 "
+                          "-holdfast_output_interval 0 -granular_mc_initial 1e2 -granular_mc_ramp_time 0.02 "
+                          "-snes_rtol 1e-10 -holdfast_output out/test_granular_followers "
+                          "-holdfast_followers " +
+                          std::string(modes[k]) + (k == 0 ? " -followers_ksp_rtol 1e-12" : ""));
+    const PetscScalar *u;
+    PetscInt n;
+    VecGetLocalSize(sims[k]->solution(), &n);
+    VecGetArrayRead(sims[k]->solution(), &u);
+    state[k].assign(u, u + n);
+    VecRestoreArrayRead(sims[k]->solution(), &u);
+  }
+  EXPECT_TRUE(sims[0]->followersAfter());
+  EXPECT_FALSE(sims[1]->followersAfter());
+  ASSERT_EQ(state[0].size(), state[1].size());
+  const Simulation &sim = *sims[0];
+  const Assembler &as = sims[0]->assembler();
+  for (const char *field : {"velocity", "pressure", "soil", "displacement"}) {
+    const int off = test::FieldOffset(sim, field),
+              nk = std::string(field) == "velocity" || std::string(field) == "displacement" ? 2 : 1;
+    double diff = 0, size = 0;
+    for (PetscInt c = 0; c < sims[0]->mesh().numCells; ++c) {
+      if (as.ownedIndex(c) < 0) continue;
+      for (int k = 0; k < nk; ++k) {
+        const size_t i = as.ownedIndex(c) + off + k;
+        diff = std::max(diff, std::fabs(state[0][i] - state[1][i]));
+        size = std::max(size, std::fabs(state[1][i]));
+      }
+    }
+    MPI_Allreduce(MPI_IN_PLACE, &diff, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
+    MPI_Allreduce(MPI_IN_PLACE, &size, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
+    PetscPrintf(PETSC_COMM_WORLD, "followers after against coupled: %s differs by %.2e of its largest %.3e\n",
+                field, diff / size, size);
+    EXPECT_GT(size, 0.0) << field;
+    EXPECT_LT(diff, 1e-12 * size) << field; // measured 4e-16-6e-16: the same Newton iterates
+  }
 }
 
 TEST(Granular, PicardWarmUpAppliesUnderIda) {

@@ -168,8 +168,10 @@ TEST(Jacobian, GranularSoil) {
   // displacement carried by c_S v). unit_closures checks the closures' derivatives at lambda_dot ~ 1e-7 1/s
   // and ~1 1/s. The last regime takes each face's viscosity from the face's own pressure and strain rate.
   for (const char *regime : {"-granular_mc 1e-2 -granular_strain_rate_floor 1e-2 -granular_displacement "
-                             "-granular_displacement_velocity elliptic -granular_displacement_form advective",
-                             "-granular_mc 1e2 -granular_strain_rate_floor 1 -granular_displacement",
+                             "-granular_displacement_velocity elliptic -granular_displacement_form advective "
+                             "-holdfast_followers coupled",
+                             "-granular_mc 1e2 -granular_strain_rate_floor 1 -granular_displacement "
+                             "-holdfast_followers coupled",
                              "-granular_mc 1e2 -granular_strain_rate_floor 1 -flow_face_viscosity face"}) {
     auto sim =
         test::Scene("-holdfast_physics granular -dm_plex_box_faces 12,8 -dm_plex_box_upper 0.6,0.2 "
@@ -197,7 +199,7 @@ TEST(Jacobian, GranularSoil3DWithEllipticSolidVelocity) {
                   "-bc_top_type outlet -holdfast_dt 1e-4 -holdfast_time_end 2e-4 -holdfast_output "
                   "out/test_jacobian -pc_type lu -pc_factor_mat_solver_type mumps -granular_mc 1e-2 "
                   "-granular_strain_rate_floor 1e-2 -granular_displacement -granular_displacement_velocity "
-                  "elliptic -granular_displacement_form advective");
+                  "elliptic -granular_displacement_form advective -holdfast_followers coupled");
   EXPECT_EQ(sim->physics().layout().components, 11);
   const double e = test::JacobianError(*sim);
   PetscPrintf(PETSC_COMM_WORLD, "granular 3D, elliptic solid velocity: relative error %g\n", e);
@@ -225,7 +227,7 @@ TEST(Jacobian, OneRingPreconditioningMatrixSumsTheSecondRingIntoTheFirst) {
                          "-granular_cohesion 10 -granular_displacement -bc_top_type outlet -holdfast_dt 1e-4 "
                          "-holdfast_time_end 2e-4 -holdfast_output out/test_jacobian -ksp_type gmres "
                          "-ksp_rtol 1e-10 -pc_type lu -pc_factor_mat_solver_type mumps "
-                         "-holdfast_pc_stencil one-ring",
+                         "-holdfast_pc_stencil one-ring -holdfast_followers coupled",
                          false);
   TS ts = sim->ts();
   Mat J, P;
@@ -281,4 +283,106 @@ TEST(Jacobian, OneRingPreconditioningMatrixSumsTheSecondRingIntoTheFirst) {
   EXPECT_EQ(iP.nz_used, ring);
   EXPECT_GT(iJ.nz_used, 1.5 * ring);
   for (Vec *w : {&Udot, &v, &Jv, &Pv}) VecDestroy(w);
+}
+
+namespace {
+// F(U + eps v, Udot + shift eps v) - F(U - eps v, Udot - shift eps v), over 2 eps, into D.
+void ResidualDerivative(Simulation &sim, double t, double dt, double shift, Vec U, Vec Udot, Vec v, Vec D) {
+  const double eps = 1e-7;
+  Vec Up, Um, Udp, Udm, Fm;
+  for (Vec *w : {&Up, &Um, &Udp, &Udm, &Fm}) VecDuplicate(U, w);
+  VecWAXPY(Up, eps, v, U);
+  VecWAXPY(Um, -eps, v, U);
+  VecWAXPY(Udp, shift * eps, v, Udot);
+  VecWAXPY(Udm, -shift * eps, v, Udot);
+  sim.evaluateResidual(t, dt, Up, Udp, D);
+  sim.evaluateResidual(t, dt, Um, Udm, Fm);
+  VecAXPY(D, -1.0, Fm);
+  VecScale(D, 1.0 / (2 * eps));
+  for (Vec *w : {&Up, &Um, &Udp, &Udm, &Fm}) VecDestroy(w);
+}
+} // namespace
+
+TEST(Jacobian, FollowersSplitOffKeepEachPartExact) {
+  // -holdfast_followers after (the default where fields are followers: here the displacement and its
+  // elliptic solid velocity): Newton's matrix holds the leaders' rows over the leaders' columns and the
+  // identity in the followers' rows, and the followers' own matrix their rows over their columns. Each
+  // part is the residual's derivative: J v against central differences of F along a random v, on the
+  // leaders' rows for v on every unknown (a leader reads no follower), on the followers' rows for v on the
+  // followers only.
+  auto sim = test::Scene("-holdfast_physics granular -dm_plex_box_faces 12,8 -dm_plex_box_upper 0.6,0.2 "
+                         "-ic_soil_box 0,0.2,0,0.1 -ic_velocity 0.05,0.02 -vof_scheme upwind "
+                         "-vof_interpolation arctan -vof_interpolation_steepness 25 -vof_interpolation_shift "
+                         "-0.45 -granular_friction_angle 19.8 -granular_cohesion 10 -bc_top_type outlet "
+                         "-holdfast_dt 1e-4 -holdfast_time_end 2e-4 -holdfast_output out/test_jacobian "
+                         "-pc_type lu -pc_factor_mat_solver_type mumps -granular_mc 1e-2 "
+                         "-granular_strain_rate_floor 1e-2 -granular_displacement "
+                         "-granular_displacement_velocity elliptic",
+                         false);
+  ASSERT_TRUE(sim->followersAfter());
+  TS ts = sim->ts();
+  Vec U = sim->solution(), Udot, v, vf, mask, Jv, D;
+  for (Vec *w : {&Udot, &v, &vf, &mask, &Jv, &D}) VecDuplicate(U, w);
+  PetscRandom rnd;
+  PetscRandomCreate(PETSC_COMM_WORLD, &rnd);
+  PetscRandomSetSeed(rnd, 4321);
+  PetscRandomSeed(rnd);
+  VecSetRandom(v, rnd);
+  VecSetRandom(Udot, rnd);
+  PetscRandomDestroy(&rnd);
+  // mask: 1 on the followers' entries
+  const Layout &L = sim->physics().layout();
+  Assembler &as = sim->assembler();
+  VecSet(mask, 0.0);
+  PetscScalar *m;
+  VecGetArray(mask, &m);
+  for (const FieldInfo &f : L.fields)
+    for (PetscInt c = 0; c < sim->mesh().numCells && f.follower; ++c)
+      if (as.ownedIndex(c) >= 0)
+        for (int k = 0; k < f.components; ++k) m[as.ownedIndex(c) + f.offset + k] = 1.0;
+  VecRestoreArray(mask, &m);
+  PetscReal t, dt, followers;
+  TSGetTime(ts, &t);
+  TSGetTimeStep(ts, &dt);
+  VecSum(mask, &followers);
+  EXPECT_EQ(followers, 4.0 * 12 * 8);
+  const double shift = 1.0 / dt;
+  auto maskedNorm = [&](Vec x, bool onFollowers) { // |x| on the followers' entries or on the others'
+    Vec y;
+    VecDuplicate(x, &y);
+    VecPointwiseMult(y, x, mask);
+    if (!onFollowers) VecAYPX(y, -1.0, x);
+    PetscReal n;
+    VecNorm(y, NORM_2, &n);
+    VecDestroy(&y);
+    return n;
+  };
+  Mat J;
+  TSGetIJacobian(ts, &J, NULL, NULL, NULL);
+  ASSERT_EQ(Simulation::IJacobian(ts, t, U, Udot, shift, J, J, sim.get()), 0);
+  MatMult(J, v, Jv);
+  ResidualDerivative(*sim, t, dt, shift, U, Udot, v, D);
+  const double leaders = maskedNorm(Jv, false);
+  VecAXPY(D, -1.0, Jv);
+  const double leadersError = maskedNorm(D, false) / leaders;
+  VecAXPY(Jv, -1.0, v);
+  const double identityError = maskedNorm(Jv, true) / maskedNorm(v, true);
+  Mat Jf;
+  ASSERT_EQ(as.createMatrix(&Jf, Assembler::Stencil::Exact, Assembler::Part::Followers), 0);
+  ASSERT_EQ(sim->evaluateJacobian(t, dt, shift, U, Udot, nullptr, nullptr, 0, -1, Jf), 0);
+  VecPointwiseMult(vf, v, mask);
+  MatMult(Jf, vf, Jv);
+  ResidualDerivative(*sim, t, dt, shift, U, Udot, vf, D);
+  const double followersNorm = maskedNorm(Jv, true);
+  VecAXPY(D, -1.0, Jv);
+  const double followersError = maskedNorm(D, true) / followersNorm;
+  PetscPrintf(PETSC_COMM_WORLD,
+              "followers split off: leaders' rows %g, followers' identity %g, followers' own matrix %g\n",
+              leadersError, identityError, followersError);
+  EXPECT_LT(leadersError, 1e-8); // measured 1.1e-10
+  EXPECT_LT(identityError, 1e-15);
+  EXPECT_LT(followersError, 1e-8); // measured 1.7e-10
+  EXPECT_GT(followersNorm, 0.0);
+  MatDestroy(&Jf);
+  for (Vec *w : {&Udot, &v, &vf, &mask, &Jv, &D}) VecDestroy(w);
 }
