@@ -26,22 +26,28 @@ int FieldOffset(const Simulation &sim, const std::string &field) {
   return L.fields[f].offset;
 }
 
+void ResidualDerivative(Simulation &sim, double t, double dt, Vec U, Vec Udot, Vec v, Vec D) {
+  const double shift = 1.0 / dt, eps = 1e-7;
+  Vec Up, Um, Udp, Udm, Fm;
+  for (Vec *w : {&Up, &Um, &Udp, &Udm, &Fm}) VecDuplicate(U, w);
+  VecWAXPY(Up, eps, v, U);
+  VecWAXPY(Um, -eps, v, U);
+  VecWAXPY(Udp, shift * eps, v, Udot);
+  VecWAXPY(Udm, -shift * eps, v, Udot);
+  sim.evaluateResidual(t, dt, Up, Udp, D);
+  sim.evaluateResidual(t, dt, Um, Udm, Fm);
+  VecAXPY(D, -1.0, Fm);
+  VecScale(D, 1.0 / (2 * eps));
+  for (Vec *w : {&Up, &Um, &Udp, &Udm, &Fm}) VecDestroy(w);
+}
+
 double JacobianError(Simulation &sim) {
   TS ts = sim.ts();
-  Vec U = sim.solution(), Udot, V, Up, Um, Udp, Udm, Fp, Fm, Jv;
+  Vec U = sim.solution(), Udot, V, D, Jv;
   PetscReal t, dt;
   TSGetTime(ts, &t);
   TSGetTimeStep(ts, &dt);
-  const double shift = 1.0 / dt, eps = 1e-7;
-  VecDuplicate(U, &Udot);
-  VecDuplicate(U, &V);
-  VecDuplicate(U, &Up);
-  VecDuplicate(U, &Um);
-  VecDuplicate(U, &Udp);
-  VecDuplicate(U, &Udm);
-  VecDuplicate(U, &Fp);
-  VecDuplicate(U, &Fm);
-  VecDuplicate(U, &Jv);
+  for (Vec *w : {&Udot, &V, &D, &Jv}) VecDuplicate(U, w);
   PetscRandom rnd;
   PetscRandomCreate(PETSC_COMM_WORLD, &rnd);
   PetscRandomSetSeed(rnd, 12345);
@@ -51,21 +57,14 @@ double JacobianError(Simulation &sim) {
   PetscRandomDestroy(&rnd);
   Mat J;
   TSGetIJacobian(ts, &J, NULL, NULL, NULL);
-  Simulation::IJacobian(ts, t, U, Udot, shift, J, J, &sim);
+  Simulation::IJacobian(ts, t, U, Udot, 1.0 / dt, J, J, &sim);
   MatMult(J, V, Jv);
-  VecWAXPY(Up, eps, V, U);
-  VecWAXPY(Um, -eps, V, U);
-  VecWAXPY(Udp, shift * eps, V, Udot);
-  VecWAXPY(Udm, -shift * eps, V, Udot);
-  sim.evaluateResidual(t, dt, Up, Udp, Fp);
-  sim.evaluateResidual(t, dt, Um, Udm, Fm);
-  VecAXPY(Fp, -1.0, Fm);
-  VecScale(Fp, 1.0 / (2 * eps));
+  ResidualDerivative(sim, t, dt, U, Udot, V, D);
   PetscReal nJv, nDiff;
   VecNorm(Jv, NORM_2, &nJv);
-  VecAXPY(Fp, -1.0, Jv);
-  VecNorm(Fp, NORM_2, &nDiff);
-  for (Vec *v : {&Udot, &V, &Up, &Um, &Udp, &Udm, &Fp, &Fm, &Jv}) VecDestroy(v);
+  VecAXPY(D, -1.0, Jv);
+  VecNorm(D, NORM_2, &nDiff);
+  for (Vec *w : {&Udot, &V, &D, &Jv}) VecDestroy(w);
   return nDiff / nJv;
 }
 

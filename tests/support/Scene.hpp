@@ -19,6 +19,9 @@ int FieldOffset(const Simulation &sim, const std::string &field);
 // |J v - (F(U + eps v) - F(U - eps v)) / (2 eps)| / |J v| for a random direction v (and Udot + shift eps v),
 // at the scene's current state, time and step: how far the AD Jacobian is from the residual's derivative.
 double JacobianError(Simulation &sim);
+// (F(U + eps v, Udot + eps v / dt) - F(U - eps v, Udot - eps v / dt)) / (2 eps) into D: the residual's
+// derivative along v, with the rate of implicit Euler's step dt.
+void ResidualDerivative(Simulation &sim, double t, double dt, Vec U, Vec Udot, Vec v, Vec D);
 
 // Observed order of convergence from errors on meshes refined by `ratio`.
 double Order(double coarse, double fine, double ratio = 2.0);

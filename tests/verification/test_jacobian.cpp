@@ -285,24 +285,6 @@ TEST(Jacobian, OneRingPreconditioningMatrixSumsTheSecondRingIntoTheFirst) {
   for (Vec *w : {&Udot, &v, &Jv, &Pv}) VecDestroy(w);
 }
 
-namespace {
-// F(U + eps v, Udot + shift eps v) - F(U - eps v, Udot - shift eps v), over 2 eps, into D.
-void ResidualDerivative(Simulation &sim, double t, double dt, double shift, Vec U, Vec Udot, Vec v, Vec D) {
-  const double eps = 1e-7;
-  Vec Up, Um, Udp, Udm, Fm;
-  for (Vec *w : {&Up, &Um, &Udp, &Udm, &Fm}) VecDuplicate(U, w);
-  VecWAXPY(Up, eps, v, U);
-  VecWAXPY(Um, -eps, v, U);
-  VecWAXPY(Udp, shift * eps, v, Udot);
-  VecWAXPY(Udm, -shift * eps, v, Udot);
-  sim.evaluateResidual(t, dt, Up, Udp, D);
-  sim.evaluateResidual(t, dt, Um, Udm, Fm);
-  VecAXPY(D, -1.0, Fm);
-  VecScale(D, 1.0 / (2 * eps));
-  for (Vec *w : {&Up, &Um, &Udp, &Udm, &Fm}) VecDestroy(w);
-}
-} // namespace
-
 TEST(Jacobian, FollowersSplitOffKeepEachPartExact) {
   // -holdfast_followers after (the default where fields are followers: here the displacement and its
   // elliptic solid velocity): Newton's matrix holds the leaders' rows over the leaders' columns and the
@@ -361,7 +343,7 @@ TEST(Jacobian, FollowersSplitOffKeepEachPartExact) {
   TSGetIJacobian(ts, &J, NULL, NULL, NULL);
   ASSERT_EQ(Simulation::IJacobian(ts, t, U, Udot, shift, J, J, sim.get()), 0);
   MatMult(J, v, Jv);
-  ResidualDerivative(*sim, t, dt, shift, U, Udot, v, D);
+  test::ResidualDerivative(*sim, t, dt, U, Udot, v, D);
   const double leaders = maskedNorm(Jv, false);
   VecAXPY(D, -1.0, Jv);
   const double leadersError = maskedNorm(D, false) / leaders;
@@ -372,7 +354,7 @@ TEST(Jacobian, FollowersSplitOffKeepEachPartExact) {
   ASSERT_EQ(sim->evaluateJacobian(t, dt, shift, U, Udot, nullptr, nullptr, 0, -1, Jf), 0);
   VecPointwiseMult(vf, v, mask);
   MatMult(Jf, vf, Jv);
-  ResidualDerivative(*sim, t, dt, shift, U, Udot, vf, D);
+  test::ResidualDerivative(*sim, t, dt, U, Udot, vf, D);
   const double followersNorm = maskedNorm(Jv, true);
   VecAXPY(D, -1.0, Jv);
   const double followersError = maskedNorm(D, true) / followersNorm;
