@@ -28,7 +28,11 @@ struct BoundaryCondition {
   double pressureDensity = 0;           // [kg/m^3]
   double pressureOrigin[3] = {0, 0, 0}; // [m]
   double water = 0;                     // water fraction entering through an inlet or outlet [-]
-  bool exactVelocity = false;           // velocity from the manufactured solution (verification)
+  // Inflow through an outlet enters with its dynamic pressure taken from the outlet's: p - rho u_n^2 / 2
+  // where u_n < 0 (OpenFOAM's totalPressure). With the static pressure alone an opening's corner sucks in
+  // jets that nothing slows (60-80 m/s of air into the rolling hold's hatch).
+  bool totalPressure = false;
+  bool exactVelocity = false; // velocity from the manufactured solution (verification)
 
   bool fixesPressure() const { return kind == BoundaryKind::Outlet; }
   bool hasFlux() const {

@@ -51,6 +51,7 @@ void MixtureFlow::boundaryState(const FaceGeom &f, const CellGeom &c, const S *U
     double r[3] = {0, 0, 0};
     for (int k = 0; k < dim_; ++k) r[k] = f.x[k] - bc.pressureOrigin[k];
     UB[ip_] = S(bc.pressure) - body_.weight(S(bc.pressureDensity), bc.pressureOrigin, r, G, ctx);
+    if (bc.totalPressure && value(un) < 0) UB[ip_] -= 0.5 * mix_.rho(S(bc.water)) * un * un;
   } else
     UB[ip_] = UP[ip_] - body_.weight(mix_.rho(heavy(UP)), c.x, f.d, G, ctx);
   for (const FlowTerm *t : boundaryValueTerms_) t->boundaryValues(f, bc, UP, UB); // the terms' own fields

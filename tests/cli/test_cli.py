@@ -112,6 +112,7 @@ bad = [
      r"-holdfast_globals_relaxation must lie in \(0, 1\]"),
     ("a hull of negative inertia", ["-holdfast_physics", "free-surface", "-ic_water_level", "0.5", "-hull_roll",
                                     "-hull_radius_of_gyration", "0.01"], r"negative inertia"),
+    ("a total pressure on a wall", ["-bc_top_total_pressure"], r"-bc_top_total_pressure applies to an outlet"),
     ("the displacement after the step under IDA", ["-holdfast_physics", "granular", "-granular_displacement",
                                                    "-holdfast_integrator", "ida", "-holdfast_followers", "after"],
      r"-holdfast_followers after needs the monolithic driver.*-holdfast_followers coupled"),

@@ -124,7 +124,7 @@ TEST(Hold, SlidingCargoConvergesAtTheFullStep) {
               "moved %.3f m, its volume by %.2e\n",
               (int)series.rows.size() - 1, rejected, newton / (series.rows.size() - 1.0), shift, volume);
   EXPECT_EQ(rejected, 0);
-  EXPECT_LT(newton, 6 * ((int)series.rows.size() - 1)); // measured 5.05 a step (5.15 coupled, 6.06 to 1e-8)
+  EXPECT_LT(newton, 6 * ((int)series.rows.size() - 1)); // measured 5.11 a step (5.15 in session 16)
   EXPECT_GT(std::fabs(shift), 2.0);                     // measured 3.03 m: the cargo slides
   EXPECT_LT(std::fabs(volume), 1e-4);                   // measured 7e-5: soil mist through the open top
 }

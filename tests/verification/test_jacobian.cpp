@@ -142,6 +142,15 @@ TEST(Jacobian, PressureOutletAndInlet) {
                          "-bc_left_type inlet -bc_left_velocity 1,0 -bc_right_type outlet -holdfast_dt 0.1 "
                          "-holdfast_time_end 0.3 -holdfast_output out/test_jacobian -pc_type lu");
   EXPECT_LT(test::JacobianError(*sim), 1e-7);
+  // The flow reversed: drawn in through the outlet, which takes the inflow's dynamic pressure from its own
+  // (-bc_right_total_pressure): p - rho u_n^2 / 2 where u_n < 0.
+  sim = test::Scene("-flow_convection cds -dm_plex_box_faces 12,6 -dm_plex_box_upper 2,1 -flow_density 1 "
+                    "-flow_viscosity 0.02 -bc_left_type inlet -bc_left_velocity -1,0 -bc_right_type outlet "
+                    "-bc_right_total_pressure -holdfast_dt 0.1 -holdfast_time_end 0.3 -holdfast_output "
+                    "out/test_jacobian -pc_type lu");
+  const double e = test::JacobianError(*sim);
+  PetscPrintf(PETSC_COMM_WORLD, "inflow through a total-pressure outlet: relative error %g\n", e);
+  EXPECT_LT(e, 1e-8); // measured 1.4e-9
 }
 
 TEST(Jacobian, PorousFormulations) {
