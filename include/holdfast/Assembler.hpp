@@ -36,7 +36,7 @@ public:
   enum class Part { All, Leaders, Followers };
   PetscErrorCode createMatrix(Mat *J, Stencil stencil = Stencil::Exact, Part part = Part::All);
   // The followers solved apart from the leaders: jacobian() then fills the Leaders and Followers parts, and
-  // checks that no leader's equation reads a follower.
+  // with the followers' matrix checks that no leader's equation reads a follower.
   void splitFollowers(bool split) { split_ = split; }
   // Leaves the cells' and the globals' couplings out of the Jacobian (a partitioned iteration: each Newton
   // step moves the cells with the globals frozen and the globals with the cells frozen).

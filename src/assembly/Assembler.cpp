@@ -403,7 +403,7 @@ PetscErrorCode Assembler::jacobian(const StepContext &ctx, PetscReal shift, cons
     PetscCall(jacobianT<ADRealWide>(ctx, shift, U, Udot));
   // The row blocks are laid out in the matrices' COO order: one copy each, no searches.
   PetscCall(PetscLogEventBegin(kInsert, 0, 0, 0, 0));
-  if (split_) PetscCall(checkFollowersUnread());
+  if (split_ && followers) PetscCall(checkFollowersUnread()); // once a step, not at every Newton iterate
   if (followers) PetscCall(MatSetValuesCOO(followers, rowBlock_.data(), INSERT_VALUES));
   if (split_ && (J || P)) holdFollowerRows();
   if (J) PetscCall(MatSetValuesCOO(J, rowBlock_.data(), INSERT_VALUES));
