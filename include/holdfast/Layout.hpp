@@ -14,6 +14,7 @@ enum class FieldRole {
   Pressure,     // the constraint's multiplier: SIMPLE's correction, the Schur complement
   Fraction,     // a transported volume fraction, bounded
   Displacement, // a transported Eulerian displacement
+  Material,     // another field carried with the material (an accumulated plastic strain)
   Auxiliary,    // an algebraic or elliptic field without a time derivative of its own
   Global,       // unknowns of the whole domain, not of a cell (a Lagrange multiplier, a hull's roll)
 };

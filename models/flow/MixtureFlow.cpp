@@ -6,6 +6,7 @@
 #include "models/flow/PressureLevelTerm.hpp"
 #include "models/flow/RhieChowContinuity.hpp"
 #include "models/granular/DisplacementTerm.hpp"
+#include "models/granular/PlasticStrainTerm.hpp"
 #include "models/granular/DruckerPragerStress.hpp"
 #include "models/granular/SolidVelocityTerm.hpp"
 #include "models/flow/WallForce.hpp"
@@ -41,7 +42,7 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
     m->ic_ = m->layout_.fields[m->layout_.find(FieldRole::Fraction)].offset;
   }
   if (granular) { // the soil's own terms: the displacement and its carrier
-    PetscBool displacement = PETSC_FALSE;
+    PetscBool displacement = PETSC_FALSE, plastic = PETSC_FALSE;
     PetscInt carrier = 0;
     static const char *const carriers[] = {"soil", "elliptic"};
     PetscOptionsBegin(comm, NULL, "Eulerian displacement of the soil (thesis 3.1.5)", "holdfast");
@@ -55,6 +56,10 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
                           "Velocity carrying the displacement: soil (c_S v, 3.34) or elliptic (the solid "
                           "velocity of 5.3, its own field)",
                           NULL, carriers, 2, carriers[carrier], &carrier, NULL));
+    PetscCall(PetscOptionsBool("-granular_plastic_strain",
+                               "Transport the accumulated plastic strain, the integral of lambda_dot (3.19) "
+                               "along the soil's motion [-], and monitor its largest value in the soil",
+                               NULL, plastic, &plastic, NULL));
     PetscOptionsEnd();
     if (displacement && carrier == 1) {
       PetscCall(SolidVelocityTerm::create(comm, &m->layout_, &term));
@@ -62,6 +67,10 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
     }
     if (displacement) {
       PetscCall(DisplacementTerm::create(comm, &m->layout_, &m->upwind_, &term));
+      m->terms_.push_back(std::move(term));
+    }
+    if (plastic) {
+      PetscCall(PlasticStrainTerm::create(&m->layout_, &m->upwind_, &term));
       m->terms_.push_back(std::move(term));
     }
   }
@@ -323,7 +332,8 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
 
 void MixtureFlow::setMonitors() {
   int next = (int)flowMonitors().size();
-  const bool hold = body_.frame != nullptr || layout_.find(FieldRole::Displacement) >= 0;
+  const bool hold = body_.frame != nullptr || layout_.find(FieldRole::Displacement) >= 0 ||
+                    layout_.find(FieldRole::Material) >= 0;
   if (ic_ >= 0 && hold) {
     mon_.cog = next;
     next += 2;
@@ -341,6 +351,11 @@ void MixtureFlow::setMonitors() {
         }
     }
     if (mon_.strainDerived >= 0) mon_.strain = next++;
+  }
+  const int plastic = layout_.find(FieldRole::Material);
+  if (plastic >= 0) {
+    mon_.plasticField = layout_.fields[plastic].offset;
+    mon_.plastic = next++;
   }
   mon_.wall.assign(bcs_.size(), -1);
   for (size_t r = 0; r < bcs_.size() && hold; ++r)
@@ -433,6 +448,7 @@ std::vector<Monitor> MixtureFlow::monitors() const {
   }
   if (mon_.displacement >= 0) m.push_back({"max_displacement_m", Monitor::Max});
   if (mon_.strain >= 0) m.push_back({"max_strain_norm", Monitor::Max});
+  if (mon_.plastic >= 0) m.push_back({"max_plastic_strain", Monitor::Max});
   for (size_t r = 0; r < mon_.wall.size(); ++r)
     if (mon_.wall[r] >= 0) m.push_back({"normal_force_" + regions_[r] + "_N", Monitor::Sum, true});
   if (mon_.moment >= 0) m.push_back({"heeling_moment_Nm", Monitor::Sum, true});
@@ -500,6 +516,7 @@ void MixtureFlow::cellMonitors(const CellGeom &cell, const double *U, const doub
     if (c >= 0.5) terms_[mon_.strainTerm]->cellDerived(U, Q, derived);
     v[mon_.strain] = c >= 0.5 ? derived[mon_.strainDerived] : 0.0;
   }
+  if (mon_.plastic >= 0) v[mon_.plastic] = c >= 0.5 ? U[mon_.plasticField] : 0.0;
 }
 
 void MixtureFlow::faceMonitors(const FaceGeom &f, const CellGeom &c, const double *UP, const double *QP,

@@ -144,8 +144,8 @@ private:
   // Monitors beyond the flow's own, for a hold (a rolling frame, or a soil with its displacement): their
   // places in monitors(), -1 when absent.
   struct HoldMonitors {
-    int cog = -1, displacement = -1, strain = -1, moment = -1, angle = -1;
-    int displacementField = -1;              // the displacement's offset
+    int cog = -1, displacement = -1, strain = -1, plastic = -1, moment = -1, angle = -1;
+    int displacementField = -1, plasticField = -1; // the displacement's and the plastic strain's offsets
     int strainTerm = -1, strainDerived = -1; // the term writing strain_norm, and its place among its fields
     std::vector<int> wall;                   // per boundary region: its normal-force monitor
   } mon_;

@@ -9,7 +9,7 @@
 // time discretisation. Unknowns: the displacement (2D).
 #include "holdfast/Mesh.hpp"
 #include "holdfast/Physics.hpp"
-#include "models/granular/DisplacementTransport.hpp"
+#include "models/granular/MaterialTransport.hpp"
 #include <memory>
 #include <petscsys.h>
 
@@ -50,7 +50,7 @@ public:
   void interiorFluxT(const FaceGeom &f, const CellGeom &, const CellGeom &, const S *UL, const S *UR,
                      const S *QL, const S *QR, const S *, const StepContext &, S *F) const {
     const double FS = normalFlux(f);
-    transport_.faceFlux(S(FS), UL, UR, QL, QR, f, S(FS > 0 ? 1.0 : 0.0), 2, F);
+    transport_.faceFlux(S(FS), UL, UR, QL, QR, f, S(FS > 0 ? 1.0 : 0.0), 2, 2, F);
   }
   template <class S>
   void boundaryFluxT(const FaceGeom &f, const CellGeom &, const S *UP, const S *, const S *,
@@ -80,7 +80,7 @@ private:
   }
 
   Layout layout_;
-  DisplacementTransport transport_;
+  MaterialTransport transport_;
   enum Motion { Shear, Rotation, Expansion } motion_ = Shear;
   double rate_ = 1;               // gamma_dot, omega or e [1/s]
   double centre_[2] = {0.5, 0.5}; // x0, y0 [m]

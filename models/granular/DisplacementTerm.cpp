@@ -16,12 +16,8 @@ PetscErrorCode DisplacementTerm::create(MPI_Comm comm, Layout *layout, const Upw
   PetscOptionsEnd();
   t->transport_.form = (DisplacementForm)form;
   t->transport_.scheme.kind = (ConvectionKind)scheme;
-  t->upwind_ = upwind;
+  t->carrier_ = SoilCarrier(*layout, upwind);
   t->dim_ = layout->dim;
-  t->iv_ = layout->fields[layout->find(FieldRole::Velocity)].offset;
-  t->ic_ = layout->fields[layout->find(FieldRole::Fraction)].offset;
-  const int solid = layout->indexOf("solid_velocity");
-  t->is_ = solid >= 0 ? layout->fields[solid].offset : -1;
   t->iu_ = layout->add("displacement", layout->dim, FieldRole::Displacement);
   layout->follow(); // the rigid-plastic stress reads the strain rate, not the displacement
   *term = std::move(t);

@@ -5,6 +5,7 @@
 // AD Jacobian carries d mu/dp (the momentum block couples to pressure beyond grad p) and d mu/d grad v.
 #include "holdfast/AD.hpp"
 #include "models/granular/DruckerPragerYield.hpp"
+#include "models/granular/PlasticStrainRate.hpp"
 #include "models/granular/RegularisedViscosity.hpp"
 #include <algorithm>
 #include <cmath>
@@ -31,16 +32,9 @@ struct GranularRheology {
   // Reads the -granular_* options.
   PetscErrorCode create(MPI_Comm comm);
 
-  // lambda_dot = sqrt(2 eps:eps), eps = (grad v + grad v^T)/2; gradV[i*dim + k] = d v_i/d x_k.
+  // lambda_dot (3.19, PlasticStrainRate) with the floor
   template <class S> S strainRate(const S *gradV, int dim) const {
-    S s = strainRateFloor * strainRateFloor;
-    for (int i = 0; i < dim; ++i)
-      for (int k = 0; k < dim; ++k) {
-        const S e = 0.5 * (gradV[i * dim + k] + gradV[k * dim + i]);
-        s += 2.0 * e * e;
-      }
-    using std::sqrt;
-    return sqrt(s);
+    return PlasticStrainRate(gradV, dim, strainRateFloor);
   }
   // Apparent soil viscosity mu^S at gauge pressure p and time t [Pa s].
   template <class S> S viscosity(const S &p, const S *gradV, int dim, double time = 1e300) const {

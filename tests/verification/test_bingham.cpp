@@ -220,3 +220,25 @@ TEST(DruckerPragerSlope, ClippingCreepsBelowTheCriticalAngleAtOneOverMuMax) {
   EXPECT_LT(e8, 7e-4);
   EXPECT_NEAR(fast / slow, 100, 0.1);
 }
+
+TEST(DruckerPragerSlope, PlasticStrainAccumulatesTheExactShearRate) {
+  // The sliding layer of 30 degrees is steady from 10 s on, in simple shear at lambda_dot = |u'(z)| =
+  // (the excess stress) z / mu_min, and uniform along the slope, so over 10-15 s the accumulated plastic
+  // strain grows by 5 s lambda_dot(z) in every cell (measured 7e-10 of its largest growth, 10.2, the
+  // precision of the snapshots' 10 digits). It is solved after each step (a follower).
+  const std::string out = "out/test_bingham_plastic_strain";
+  test::Scene("-options_file " HOLDFAST_SOURCE_DIR "/cases/drucker-prager-slope/scene.opts "
+              "-dm_plex_box_faces 2,20 -granular_plastic_strain -holdfast_time_end 15 "
+              "-holdfast_output_interval 5 -holdfast_output " +
+              out);
+  const test::Table a = test::LoadTable(out + "/cells.0002.csv", 1), b = test::LoadTable(out + "/cells.0003.csv", 1);
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  const size_t y = a.column("y"), g = a.column("plastic_strain");
+  const double rate = SlopeExcess(30) / kSlopeMuMin, D = 1, largest = 5 * rate * D;
+  double err = 0;
+  for (size_t i = 0; i < a.rows.size(); ++i)
+    err = std::max(err, std::fabs(b.rows[i][g] - a.rows[i][g] - 5 * rate * (D - a.rows[i][y])));
+  PetscPrintf(PETSC_COMM_WORLD, "plastic strain over 10-15 s: max error %.2e of %.4g\n", err, largest);
+  EXPECT_GT(b.max("plastic_strain"), 10.0);
+  EXPECT_LT(err / largest, 1e-8);
+}

@@ -178,7 +178,7 @@ TEST(Jacobian, GranularSoil) {
   // and ~1 1/s. The last regime takes each face's viscosity from the face's own pressure and strain rate.
   for (const char *regime : {"-granular_mc 1e-2 -granular_strain_rate_floor 1e-2 -granular_displacement "
                              "-granular_displacement_velocity elliptic -granular_displacement_form advective "
-                             "-holdfast_followers coupled",
+                             "-granular_plastic_strain -holdfast_followers coupled",
                              "-granular_mc 1e2 -granular_strain_rate_floor 1 -granular_displacement "
                              "-holdfast_followers coupled",
                              "-granular_mc 1e2 -granular_strain_rate_floor 1 -flow_face_viscosity face"}) {
@@ -295,8 +295,8 @@ TEST(Jacobian, OneRingPreconditioningMatrixSumsTheSecondRingIntoTheFirst) {
 }
 
 TEST(Jacobian, FollowersSplitOffKeepEachPartExact) {
-  // -holdfast_followers after (the default where fields are followers: here the displacement and its
-  // elliptic solid velocity): Newton's matrix holds the leaders' rows over the leaders' columns and the
+  // -holdfast_followers after (the default where fields are followers: here the displacement, its
+  // elliptic solid velocity and the accumulated plastic strain): Newton's matrix holds the leaders' rows over the leaders' columns and the
   // identity in the followers' rows, and the followers' own matrix their rows over their columns. Each
   // part is the residual's derivative: J v against central differences of F along a random v, on the
   // leaders' rows for v on every unknown (a leader reads no follower), on the followers' rows for v on the
@@ -308,7 +308,7 @@ TEST(Jacobian, FollowersSplitOffKeepEachPartExact) {
                          "-holdfast_dt 1e-4 -holdfast_time_end 2e-4 -holdfast_output out/test_jacobian "
                          "-pc_type lu -pc_factor_mat_solver_type mumps -granular_mc 1e-2 "
                          "-granular_strain_rate_floor 1e-2 -granular_displacement "
-                         "-granular_displacement_velocity elliptic",
+                         "-granular_displacement_velocity elliptic -granular_plastic_strain",
                          false);
   ASSERT_TRUE(sim->followersAfter());
   TS ts = sim->ts();
@@ -336,7 +336,7 @@ TEST(Jacobian, FollowersSplitOffKeepEachPartExact) {
   TSGetTime(ts, &t);
   TSGetTimeStep(ts, &dt);
   VecSum(mask, &followers);
-  EXPECT_EQ(followers, 4.0 * 12 * 8);
+  EXPECT_EQ(followers, 5.0 * 12 * 8);
   const double shift = 1.0 / dt;
   auto maskedNorm = [&](Vec x, bool onFollowers) { // |x| on the followers' entries or on the others'
     Vec y;
@@ -370,9 +370,9 @@ TEST(Jacobian, FollowersSplitOffKeepEachPartExact) {
   PetscPrintf(PETSC_COMM_WORLD,
               "followers split off: leaders' rows %g, followers' identity %g, followers' own matrix %g\n",
               leadersError, identityError, followersError);
-  EXPECT_LT(leadersError, 1e-8); // measured 1.1e-10
+  EXPECT_LT(leadersError, 1e-8); // measured 5.7e-10
   EXPECT_LT(identityError, 1e-15);
-  EXPECT_LT(followersError, 1e-8); // measured 1.7e-10
+  EXPECT_LT(followersError, 1e-8); // measured 1.9e-10
   EXPECT_GT(followersNorm, 0.0);
   MatDestroy(&Jf);
   for (Vec *w : {&Udot, &v, &vf, &mask, &Jv, &D}) VecDestroy(w);
