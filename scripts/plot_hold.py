@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Pictures of a rolling-hold run (cases/rolling-hold, cases/hull-roll): the cargo and its strain at up to
+"""Pictures of a rolling-hold run (cases/rolling-hold, cases/hull-roll): the cargo and its accumulated
+plastic strain (or, in runs without it, the strain norm) at up to
 six snapshots (hold.png; a hull whose roll is an unknown is drawn turned by its angle, as it lies in the
 sea), and from series.csv the roll angle, the normal force on the right hopper, the heeling moment of the
 cargo about the roll axis (a prescribed roll's runs) and its centre of gravity over time
@@ -57,10 +58,18 @@ def turned(x, y, time):
 
 n = len(snaps)
 fig, axes = plt.subplots(2, n, figsize=(2.6 * n, 3.4), squeeze=False)
-# the strain's scale: its 99th percentile in the cargo, at most 2 (past 0.5 the cargo has failed, thesis
-# 6.3.2; single cells at the interface reach 1e4)
-strain_max = min(2.0, max(1e-6, max(np.percentile(c["strain_norm"][c["soil"] > 0.5], 99) for _, c in snaps
-                                    if "strain_norm" in c and np.any(c["soil"] > 0.5)))) if "strain_norm" in snaps[0][1] else 1
+# The bottom row: the accumulated plastic strain where the run has it (it draws shear bands however far
+# the cargo slid), each snapshot on its own scale, 0 to its 99th percentile in the cargo, since it grows
+# through the run; else the strain norm on a common scale, the 99th percentile of all, at most 2 (past 0.5
+# the cargo has failed, thesis 6.3.2; single cells at the interface reach 1e4).
+strain = "plastic_strain" if "plastic_strain" in snaps[0][1] else "strain_norm"
+
+
+def scale(c):
+    return max(1e-6, np.percentile(c[strain][c["soil"] > 0.5], 99)) if np.any(c["soil"] > 0.5) else 1
+
+
+strain_max = min(2.0, max(scale(c) for _, c in snaps)) if strain in snaps[0][1] else 1
 for k, (time, c) in enumerate(snaps):
     top, bottom = axes[0, k], axes[1, k]
     x, y = turned(c["x"], c["y"], time)
@@ -68,11 +77,14 @@ for k, (time, c) in enumerate(snaps):
     top.tricontour(x, y, c["soil"], levels=[0.5], colors="k", linewidths=0.6)
     angle = f", {np.degrees(np.interp(time, t, col('hull_roll_0'))):.0f} deg" if hull else ""
     top.set_title(f"t = {time:.1f} s{angle}", fontsize=8)
-    if "strain_norm" in c:
-        s = np.where(c["soil"] > 0.5, c["strain_norm"], np.nan)
+    if strain in c:
+        s = np.where(c["soil"] > 0.5, c[strain], np.nan)
         ok = np.isfinite(s)
-        bottom.tricontourf(x[ok], y[ok], s[ok], levels=np.linspace(0, strain_max, 11), cmap="viridis",
+        top_of_scale = scale(c) if strain == "plastic_strain" else strain_max
+        bottom.tricontourf(x[ok], y[ok], s[ok], levels=np.linspace(0, top_of_scale, 11), cmap="viridis",
                            extend="max")
+        if strain == "plastic_strain":
+            bottom.set_title(f"0-{top_of_scale:.2g}", fontsize=7)
         bottom.tricontour(x, y, c["soil"], levels=[0.5], colors="w", linewidths=0.6)
     ox, oy = turned(OUTLINE[:, 0], OUTLINE[:, 1], time)
     for ax in (top, bottom):
@@ -81,7 +93,8 @@ for k, (time, c) in enumerate(snaps):
         ax.set_xticks([])
         ax.set_yticks([])
 axes[0, 0].set_ylabel("cargo fraction", fontsize=8)
-axes[1, 0].set_ylabel(f"strain norm (0-{strain_max:.2g})", fontsize=8)
+axes[1, 0].set_ylabel("plastic strain" if strain == "plastic_strain" else f"strain norm (0-{strain_max:.2g})",
+                     fontsize=8)
 fig.tight_layout()
 fig.savefig(os.path.join(a.out, "hold.png"), dpi=110)
 

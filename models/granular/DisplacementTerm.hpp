@@ -38,8 +38,8 @@ public:
     if (face.boundary)
       transport_.boundaryFlux(FS, &face.UL[iu_], &face.UR[iu_], dim_, &F[iu_]);
     else
-      transport_.faceFlux(FS, &face.UL[iu_], &face.UR[iu_], &face.QL[iu_ * dim_], &face.QR[iu_ * dim_], face.f,
-                          wS, dim_, dim_, &F[iu_]);
+      transport_.faceFlux(FS, &face.UL[iu_], &face.UR[iu_], &face.QL[iu_ * dim_], &face.QR[iu_ * dim_],
+                          face.f, wS, dim_, dim_, &F[iu_]);
   }
   // du/dt = v^S: c_S v (div v^S = c_S div v + v.grad c_S) or the elliptic one.
   template <class S> void cellResidualT(const FlowCell<S> &cell, S *R) const {

@@ -3,10 +3,10 @@
 //   conservative (the thesis' displacement, 3.33):      dq/dt + div(v^S q) = s;
 //   advective (kinematically exact, D q/Dt = s):        dq/dt + v^S.grad q = s, written as the conservative
 //      form minus q div(v^S), which differs where v^S = c_S v is not solenoidal (at the soil surface).
-// The Eulerian displacement u (x = X + u) has s = v^S (5.3); the accumulated plastic strain s = c_S lambda_dot.
-// Face values: a convection scheme's, weighted with the flow's donor weights; gradL/gradR hold the cells'
-// gradients (d q_i/d x_k at i*dim + k). Upwind by default: on the quarter rotation it keeps det F closer to
-// 1 than QUICK (the thesis' choice in 5.3), 1.3e-3 against 3.6e-3 at 64^2.
+// The Eulerian displacement u (x = X + u) has s = v^S (5.3); the accumulated plastic strain s = c_S
+// lambda_dot. Face values: a convection scheme's, weighted with the flow's donor weights; gradL/gradR hold
+// the cells' gradients (d q_i/d x_k at i*dim + k). Upwind by default: on the quarter rotation it keeps det F
+// closer to 1 than QUICK (the thesis' choice in 5.3), 1.3e-3 against 3.6e-3 at 64^2.
 #include "holdfast/AD.hpp"
 #include "holdfast/Geometry.hpp"
 #include "models/flow/ConvectionScheme.hpp"

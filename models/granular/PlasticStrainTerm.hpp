@@ -30,8 +30,8 @@ public:
     if (face.boundary)
       transport_.boundaryFlux(FS, &face.UL[ig_], &face.UL[ig_], 1, &F[ig_]);
     else
-      transport_.faceFlux(FS, &face.UL[ig_], &face.UR[ig_], &face.QL[ig_ * dim_], &face.QR[ig_ * dim_], face.f,
-                          wS, 1, dim_, &F[ig_]);
+      transport_.faceFlux(FS, &face.UL[ig_], &face.UR[ig_], &face.QL[ig_ * dim_], &face.QR[ig_ * dim_],
+                          face.f, wS, 1, dim_, &F[ig_]);
   }
   template <class S> void cellResidualT(const FlowCell<S> &cell, S *R) const {
     S vS[3], divVS;

@@ -27,7 +27,8 @@ struct SoilCarrier {
     }
     S FS = 0.0;
     for (int k = 0; k < dim; ++k) {
-      const S v = face.boundary ? face.UR[is + k] : (1.0 - f.lambda) * face.UL[is + k] + f.lambda * face.UR[is + k];
+      const S v =
+          face.boundary ? face.UR[is + k] : (1.0 - f.lambda) * face.UL[is + k] + f.lambda * face.UR[is + k];
       FS += v * f.n[k] * f.area;
     }
     *wL = face.boundary ? S(1.0) : upwind_->left(FS, f.area);

@@ -231,7 +231,8 @@ TEST(DruckerPragerSlope, PlasticStrainAccumulatesTheExactShearRate) {
               "-dm_plex_box_faces 2,20 -granular_plastic_strain -holdfast_time_end 15 "
               "-holdfast_output_interval 5 -holdfast_output " +
               out);
-  const test::Table a = test::LoadTable(out + "/cells.0002.csv", 1), b = test::LoadTable(out + "/cells.0003.csv", 1);
+  const test::Table a = test::LoadTable(out + "/cells.0002.csv", 1),
+                    b = test::LoadTable(out + "/cells.0003.csv", 1);
   ASSERT_EQ(a.rows.size(), b.rows.size());
   const size_t y = a.column("y"), g = a.column("plastic_strain");
   const double rate = SlopeExcess(30) / kSlopeMuMin, D = 1, largest = 5 * rate * D;

@@ -296,11 +296,11 @@ TEST(Jacobian, OneRingPreconditioningMatrixSumsTheSecondRingIntoTheFirst) {
 
 TEST(Jacobian, FollowersSplitOffKeepEachPartExact) {
   // -holdfast_followers after (the default where fields are followers: here the displacement, its
-  // elliptic solid velocity and the accumulated plastic strain): Newton's matrix holds the leaders' rows over the leaders' columns and the
-  // identity in the followers' rows, and the followers' own matrix their rows over their columns. Each
-  // part is the residual's derivative: J v against central differences of F along a random v, on the
-  // leaders' rows for v on every unknown (a leader reads no follower), on the followers' rows for v on the
-  // followers only.
+  // elliptic solid velocity and the accumulated plastic strain): Newton's matrix holds the leaders' rows over
+  // the leaders' columns and the identity in the followers' rows, and the followers' own matrix their rows
+  // over their columns. Each part is the residual's derivative: J v against central differences of F along a
+  // random v, on the leaders' rows for v on every unknown (a leader reads no follower), on the followers'
+  // rows for v on the followers only.
   auto sim = test::Scene("-holdfast_physics granular -dm_plex_box_faces 12,8 -dm_plex_box_upper 0.6,0.2 "
                          "-ic_soil_box 0,0.2,0,0.1 -ic_velocity 0.05,0.02 -vof_scheme upwind "
                          "-vof_interpolation arctan -vof_interpolation_steepness 25 -vof_interpolation_shift "
