@@ -64,9 +64,25 @@ public:
 private:
   void gradients(const PetscScalar *U, const StepContext &ctx);
   template <class AD> void gradientDerivatives(const PetscScalar *U, const StepContext &ctx);
+  // The columns one AD pass over the faces and cells differentiates by: a part's (Part) cell components
+  // and, but for the followers', the globals; and the rows it fills. A gradient entry is seeded where its
+  // derivative (dQ_) by one of those columns is nonzero in some cell, so that the leaders' pass of the hold
+  // fits the narrow type: Forward AD costs about as many derivatives as it carries.
+  struct Seeds {
+    std::vector<int> components; // the seeded cell components, in order
+    std::vector<int> position;   // per component: its place among them, -1 if not seeded
+    std::vector<int> flux, cell; // the gradient entries seeded at faces and at cells
+    // the rows a pass fills: the leaders' leaves the followers' out (their rows become the identity)
+    std::vector<int> rows;
+    bool globals = true;
+    int count = 0; // derivatives of the largest local stencil: the derivative type (AD.hpp)
+  };
+  PetscErrorCode seedsOf(Part part, Seeds *seeds) const; // after gradientDerivatives
+  PetscErrorCode derivativesOf(Part part, const StepContext &ctx, PetscReal shift, const PetscScalar *U,
+                               const PetscScalar *Udot); // into rowBlock_
   template <class AD>
-  PetscErrorCode jacobianT(const StepContext &ctx, PetscReal shift, const PetscScalar *U,
-                           const PetscScalar *Udot); // into rowBlock_
+  PetscErrorCode derivativesT(const StepContext &ctx, PetscReal shift, const PetscScalar *U,
+                              const PetscScalar *Udot, const Seeds &seeds);
   const double *cellState(const PetscScalar *U, PetscInt c) const { return &U[localIndex_[c]]; }
   // Does a matrix of this part hold the entry of component r of a cell (or a global row, r < 0) and
   // component j of a cell (or a global column, j < 0); same: the same cell and component.
@@ -80,7 +96,7 @@ private:
   Physics &phys_;
   int dim_, nc_, nq_;
   PetscInt pinCell_ = -1; // local cell whose pinned component carries the gauge condition
-  int derivatives_ = 0;   // of the largest local stencil: the derivative type (AD.hpp)
+  int gradientSeeds_ = 0; // derivatives of the largest cell's gradients: their derivative type (AD.hpp)
   std::vector<int> fluxGradients_, cellGradients_; // gradient entries (q * dim + k) seeded at faces, cells
   // Global unknowns: ng_ of them, held by the first rank at local offset gLocal_ and owned offset gOwned_
   // (-1 elsewhere), global index gIndex_ everywhere; their values and rates G_ (2 ng_), broadcast at each

@@ -143,13 +143,8 @@ PetscErrorCode Assembler::setUp() {
     cellGradients_.push_back(m);
     if (phys_.fluxReadsGradient(m / dim_)) fluxGradients_.push_back(m);
   }
-  const int seeds = std::max({2 * (nc_ + (int)fluxGradients_.size()) + ng_, 2 * nc_ + nq_ * dim_ + 2 * ng_,
-                              (int)(1 + maxNeighbours) * nc_ + ng_});
-  derivatives_ = seeds;
-  PetscCall(PetscInfo(NULL, "holdfast: %d derivatives per local stencil, %s\n", seeds,
-                      seeds <= kNarrowDerivatives ? "ADRealNarrow"
-                      : seeds <= kMaxDerivatives  ? "ADReal"
-                                                  : "ADRealWide"));
+  gradientSeeds_ = (int)(1 + maxNeighbours) * nc_ + ng_;
+  PetscCall(PetscInfo(NULL, "holdfast: %d derivatives per cell's gradients\n", gradientSeeds_));
 
   // Jacobian stencil of each owned cell: itself, its neighbours and theirs (sorted).
   stencil_.assign(n, {});
@@ -393,23 +388,96 @@ PetscErrorCode Assembler::residual(const StepContext &ctx, const PetscScalar *U,
   return 0;
 }
 
+// Calls f with a value of the derivative type that holds n derivatives.
+template <class F> PetscErrorCode WithDerivativeType(int n, F &&f) {
+  if (n <= kNarrowDerivatives) return f(ADRealNarrow());
+  if (n <= kMaxDerivatives) return f(ADReal());
+  return f(ADRealWide());
+}
+
 PetscErrorCode Assembler::jacobian(const StepContext &ctx, PetscReal shift, const PetscScalar *U,
                                    const PetscScalar *Udot, Mat J, Mat P, Mat followers) {
-  if (derivatives_ <= kNarrowDerivatives)
-    PetscCall(jacobianT<ADRealNarrow>(ctx, shift, U, Udot));
-  else if (derivatives_ <= kMaxDerivatives)
-    PetscCall(jacobianT<ADReal>(ctx, shift, U, Udot));
-  else
-    PetscCall(jacobianT<ADRealWide>(ctx, shift, U, Udot));
-  // The row blocks are laid out in the matrices' COO order: one copy each, no searches.
+  PetscCall(loadGlobals(U, Udot));
+  PetscCall(PetscLogEventBegin(kGradientAD, 0, 0, 0, 0));
+  PetscCall(WithDerivativeType(gradientSeeds_, [&](auto ad) -> PetscErrorCode {
+    gradientDerivatives<decltype(ad)>(U, ctx);
+    return 0;
+  }));
+  PetscCall(PetscLogEventEnd(kGradientAD, 0, 0, 0, 0));
+  // With the followers split off, each matrix is one AD pass over its own columns: the followers' (whose
+  // pass also gives the leaders' rows' derivatives by them, to check that they are zero) once a step, the
+  // leaders' at every Newton iterate. The row blocks are laid out in the matrices' COO order.
+  if (split_ && followers) {
+    PetscCall(derivativesOf(Part::Followers, ctx, shift, U, Udot));
+    PetscCall(PetscLogEventBegin(kInsert, 0, 0, 0, 0));
+    PetscCall(checkFollowersUnread());
+    PetscCall(MatSetValuesCOO(followers, rowBlock_.data(), INSERT_VALUES));
+    PetscCall(PetscLogEventEnd(kInsert, 0, 0, 0, 0));
+  }
+  if (!J && !P && (split_ || !followers)) return 0;
+  PetscCall(derivativesOf(split_ ? Part::Leaders : Part::All, ctx, shift, U, Udot));
   PetscCall(PetscLogEventBegin(kInsert, 0, 0, 0, 0));
-  if (split_ && followers) PetscCall(checkFollowersUnread()); // once a step, not at every Newton iterate
-  if (followers) PetscCall(MatSetValuesCOO(followers, rowBlock_.data(), INSERT_VALUES));
-  if (split_ && (J || P)) holdFollowerRows();
+  if (!split_ && followers) PetscCall(MatSetValuesCOO(followers, rowBlock_.data(), INSERT_VALUES));
+  if (split_) holdFollowerRows();
   if (J) PetscCall(MatSetValuesCOO(J, rowBlock_.data(), INSERT_VALUES));
   if (P) PetscCall(MatSetValuesCOO(P, rowBlock_.data(), INSERT_VALUES)); // its pattern sums the rest
   PetscCall(PetscLogEventEnd(kInsert, 0, 0, 0, 0));
   return 0;
+}
+
+PetscErrorCode Assembler::seedsOf(Part part, Seeds *seeds) const {
+  Seeds &sd = *seeds;
+  sd.components.clear();
+  sd.position.assign(nc_, -1);
+  for (int k = 0; k < nc_; ++k)
+    if (part == Part::All || (part == Part::Leaders) != (bool)follower_[k]) {
+      sd.position[k] = (int)sd.components.size();
+      sd.components.push_back(k);
+    }
+  sd.globals = part != Part::Followers;
+  sd.rows.clear();
+  for (int k = 0; k < nc_; ++k)
+    if (part != Part::Leaders || !follower_[k]) sd.rows.push_back(k);
+  const int qd = nq_ * dim_;
+  std::vector<int> reads(qd, part == Part::All); // does gradient entry m depend on a seeded column
+  if (part != Part::All) {
+    for (PetscInt c = 0; c < mesh_.numCells; ++c) {
+      if (mesh_.level[c] > 1) continue;
+      const size_t ns = 1 + neighbours_[c].size(), nvar = ns * nc_ + ng_;
+      const double *dq = &dQ_[dQOffset_[c]];
+      for (int m = 0; m < qd; ++m) {
+        const double *row = &dq[m * nvar];
+        for (size_t s = 0; s < ns && !reads[m]; ++s)
+          for (int k : sd.components) reads[m] |= row[s * nc_ + k] != 0.0;
+        for (int k = 0; k < ng_ && sd.globals && !reads[m]; ++k) reads[m] |= row[ns * nc_ + k] != 0.0;
+      }
+    }
+    PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, reads.data(), qd, MPI_INT, MPI_LOR,
+                               PetscObjectComm((PetscObject)mesh_.dm)));
+  }
+  sd.flux.clear();
+  sd.cell.clear();
+  for (int m : fluxGradients_)
+    if (reads[m]) sd.flux.push_back(m);
+  for (int m : cellGradients_)
+    if (reads[m]) sd.cell.push_back(m);
+  const int nsc = (int)sd.components.size(), ngs = sd.globals ? ng_ : 0;
+  sd.count = std::max(
+      {2 * (nsc + (int)sd.flux.size()) + ngs, 2 * nsc + (int)sd.cell.size() + 2 * ngs, nsc + ngs, nc_});
+  return 0;
+}
+
+PetscErrorCode Assembler::derivativesOf(Part part, const StepContext &ctx, PetscReal shift,
+                                        const PetscScalar *U, const PetscScalar *Udot) {
+  Seeds seeds;
+  PetscCall(seedsOf(part, &seeds));
+  PetscCall(PetscInfo(NULL, "holdfast: %s Jacobian, %d derivatives per local stencil\n",
+                      part == Part::All       ? "the"
+                      : part == Part::Leaders ? "the leaders'"
+                                              : "the followers'",
+                      seeds.count));
+  return WithDerivativeType(seeds.count,
+                            [&](auto ad) { return derivativesT<decltype(ad)>(ctx, shift, U, Udot, seeds); });
 }
 
 bool Assembler::holds(Part part, int r, int j, bool same) const {
@@ -474,14 +542,13 @@ void Assembler::holdFollowerRows() {
   }
 }
 
+// One AD pass by the seeded columns: a derivative by a column outside them is not computed (zero in
+// rowBlock_, or a partial sum that the part's matrix does not hold).
 template <class AD>
-PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, const PetscScalar *U,
-                                    const PetscScalar *Udot) {
-  PetscCall(loadGlobals(U, Udot));
-  PetscCall(PetscLogEventBegin(kGradientAD, 0, 0, 0, 0));
-  gradientDerivatives<AD>(U, ctx);
-  PetscCall(PetscLogEventEnd(kGradientAD, 0, 0, 0, 0));
-  const int qd = nq_ * dim_;
+PetscErrorCode Assembler::derivativesT(const StepContext &ctx, PetscReal shift, const PetscScalar *U,
+                                       const PetscScalar *Udot, const Seeds &seeds) {
+  const int qd = nq_ * dim_, nsc = (int)seeds.components.size();
+  const std::vector<int> &comps = seeds.components, &rows = seeds.rows;
   std::fill(rowBlock_.begin(), rowBlock_.end(), 0.0);
   // The global-coupling blocks, in the tail of rowBlock_ (see createMatrix).
   double *cellGlobal = &rowBlock_[globalCoupling_], *globalRow = cellGlobal + ownedCells_.size() * nc_ * ng_,
@@ -502,18 +569,24 @@ PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, con
     for (PetscInt nb : neighbours_[c]) blk.position(nb);
   };
   // The globals seeded at g0, g0 + 1, ..., their rates (where a kernel reads them) at gd0, gd0 + 1, ...
+  // (constants when the pass does not seed the globals)
   auto seedGlobals = [&](int nvar, int g0, int gd0 = -1) {
     for (int k = 0; k < ng_; ++k) {
-      GA[k] = AD(nvar, g0 + k, G_[k]);
-      GdA[k] = gd0 >= 0 ? AD(nvar, gd0 + k, G_[ng_ + k]) : AD(G_[ng_ + k]);
+      GA[k] = seeds.globals ? AD(nvar, g0 + k, G_[k]) : AD(G_[k]);
+      GdA[k] = seeds.globals && gd0 >= 0 ? AD(nvar, gd0 + k, G_[ng_ + k]) : AD(G_[ng_ + k]);
     }
   };
   auto addGlobalColumns = [&](int g0, int gd0 = -1) {
-    for (int r = 0; r < nc_; ++r)
-      for (int k = 0; k < ng_; ++k)
+    for (int r : rows)
+      for (int k = 0; k < ng_ && seeds.globals; ++k)
         blk.global(r, k) += Fad[r].dx(g0 + k) + (gd0 >= 0 ? shift * Fad[r].dx(gd0 + k) : 0.0);
   };
-  // Adds d(contribution)/d(gradients of c) * d(gradients of c)/d(unknowns, globals) to the block.
+  // The cell components seeded at k0 + their place among the seeded ones, the others constants.
+  auto seedState = [&](const double *u, int nvar, int k0, std::vector<AD> &A) {
+    for (int k = 0; k < nc_; ++k)
+      A[k] = seeds.position[k] >= 0 ? AD(nvar, k0 + seeds.position[k], u[k]) : AD(u[k]);
+  };
+  // Adds d(contribution)/d(gradients of c) * d(gradients of c)/d(seeded unknowns, globals) to the block.
   // entries: the gradient entries seeded, at seed0, seed0 + 1, ...
   auto chainGradients = [&](PetscInt c, int seed0, const std::vector<int> &entries) {
     const size_t ns = 1 + neighbours_[c].size();
@@ -522,15 +595,18 @@ PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, con
     pos.resize(ns);
     pos[0] = blk.position(c);
     for (size_t s = 1; s < ns; ++s) pos[s] = blk.position(neighbours_[c][s - 1]);
-    for (int r = 0; r < nc_; ++r)
+    for (int r : rows)
       for (size_t e = 0; e < entries.size(); ++e) {
         const int m = entries[e];
         const double a = Fad[r].dx(seed0 + (int)e);
         if (a == 0.0) continue;
         const double *row = &dq[(size_t)m * nvar];
         for (size_t s = 0; s < ns; ++s)
-          for (int j = 0; j < nc_; ++j) blk.at(r, pos[s], j) += a * row[s * nc_ + j];
-        for (int k = 0; k < ng_; ++k) blk.global(r, k) += a * row[ns * nc_ + k];
+          if (nsc == nc_) // every column: a loop the compiler unrolls
+            for (int j = 0; j < nc_; ++j) blk.at(r, pos[s], j) += a * row[s * nc_ + j];
+          else
+            for (int j : comps) blk.at(r, pos[s], j) += a * row[s * nc_ + j];
+        for (int k = 0; k < ng_ && seeds.globals; ++k) blk.global(r, k) += a * row[ns * nc_ + k];
       }
   };
   // Adds sign * block to the rows of owned cell c, kept densely over c's stencil (and the globals'
@@ -542,11 +618,14 @@ PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, con
     double *rowsOfC = &rowBlock_[rowOffset_[c]];
     for (size_t s = 0; s < blk.cells.size(); ++s) {
       const size_t p = std::lower_bound(st.begin(), st.end(), blk.cells[s]) - st.begin();
-      for (int r = 0; r < nc_; ++r)
-        for (int j = 0; j < nc_; ++j) rowsOfC[r * width + p * nc_ + j] += sign * blk.at(r, (int)s, j);
+      for (int r : rows)
+        if (nsc == nc_)
+          for (int j = 0; j < nc_; ++j) rowsOfC[r * width + p * nc_ + j] += sign * blk.at(r, (int)s, j);
+        else
+          for (int j : comps) rowsOfC[r * width + p * nc_ + j] += sign * blk.at(r, (int)s, j);
     }
     double *globalsOfC = cellGlobal + (size_t)ownedOrder_[c] * nc_ * ng_;
-    for (int r = 0; r < nc_; ++r)
+    for (int r : rows)
       for (int k = 0; k < ng_; ++k) globalsOfC[r * ng_ + k] += sign * blk.global(r, k);
     return 0;
   };
@@ -558,22 +637,19 @@ PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, con
     if (!ownL && !ownR) continue;
     blk.reset(nc_, ng_);
     const double *uL = cellState(U, L);
-    const int nq = (int)fluxGradients_.size();
+    const int nq = (int)seeds.flux.size();
     if (R >= 0) {
-      const int g0 = 2 * (nc_ + nq), nvar = g0 + ng_;
-      const double *uR = cellState(U, R);
-      for (int k = 0; k < nc_; ++k) {
-        UL[k] = AD(nvar, k, uL[k]);
-        UR[k] = AD(nvar, nc_ + k, uR[k]);
-      }
+      const int g0 = 2 * (nsc + nq), nvar = g0 + ng_;
+      seedState(uL, nvar, 0, UL);
+      seedState(cellState(U, R), nvar, nsc, UR);
       for (int m = 0; m < qd; ++m) { // constants, but for the gradients the flux reads
         QL[m] = AD(Q_[(size_t)L * qd + m]);
         QR[m] = AD(Q_[(size_t)R * qd + m]);
       }
       for (int e = 0; e < nq; ++e) {
-        const int m = fluxGradients_[e];
-        QL[m] = AD(nvar, 2 * nc_ + e, Q_[(size_t)L * qd + m]);
-        QR[m] = AD(nvar, 2 * nc_ + nq + e, Q_[(size_t)R * qd + m]);
+        const int m = seeds.flux[e];
+        QL[m] = AD(nvar, 2 * nsc + e, Q_[(size_t)L * qd + m]);
+        QR[m] = AD(nvar, 2 * nsc + nq + e, Q_[(size_t)R * qd + m]);
       }
       seedGlobals(nvar, g0);
       phys_.interiorFlux(f, mesh_.cells[L], mesh_.cells[R], UL.data(), UR.data(), QL.data(), QR.data(),
@@ -582,28 +658,27 @@ PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, con
       registerStencil(R);
       blk.zero();
       const int pL = blk.position(L), pR = blk.position(R);
-      for (int r = 0; r < nc_; ++r)
-        for (int j = 0; j < nc_; ++j) {
-          blk.at(r, pL, j) += Fad[r].dx(j);
-          blk.at(r, pR, j) += Fad[r].dx(nc_ + j);
+      for (int r : rows)
+        for (int i = 0; i < nsc; ++i) {
+          blk.at(r, pL, comps[i]) += Fad[r].dx(i);
+          blk.at(r, pR, comps[i]) += Fad[r].dx(nsc + i);
         }
       addGlobalColumns(g0);
-      chainGradients(L, 2 * nc_, fluxGradients_);
-      chainGradients(R, 2 * nc_ + nq, fluxGradients_);
+      chainGradients(L, 2 * nsc, seeds.flux);
+      chainGradients(R, 2 * nsc + nq, seeds.flux);
     } else {
-      const int g0 = nc_ + nq, nvar = g0 + ng_;
-      for (int k = 0; k < nc_; ++k) UL[k] = AD(nvar, k, uL[k]);
+      const int g0 = nsc + nq, nvar = g0 + ng_;
+      seedState(uL, nvar, 0, UL);
       for (int m = 0; m < qd; ++m) QL[m] = AD(Q_[(size_t)L * qd + m]);
-      for (int e = 0; e < nq; ++e)
-        QL[fluxGradients_[e]] = AD(nvar, nc_ + e, Q_[(size_t)L * qd + fluxGradients_[e]]);
+      for (int e = 0; e < nq; ++e) QL[seeds.flux[e]] = AD(nvar, nsc + e, Q_[(size_t)L * qd + seeds.flux[e]]);
       seedGlobals(nvar, g0);
       phys_.boundaryFlux(f, mesh_.cells[L], UL.data(), QL.data(), GA.data(), ctx, Fad.data());
       registerStencil(L);
       blk.zero();
-      for (int r = 0; r < nc_; ++r)
-        for (int j = 0; j < nc_; ++j) blk.at(r, 0, j) += Fad[r].dx(j);
+      for (int r : rows)
+        for (int i = 0; i < nsc; ++i) blk.at(r, 0, comps[i]) += Fad[r].dx(i);
       addGlobalColumns(g0);
-      chainGradients(L, nc_, fluxGradients_);
+      chainGradients(L, nsc, seeds.flux);
       if (ng_ > 0 && ownL) {
         // This face's part of the global rows, seeded as its flux: its cell's unknowns, the gradients the
         // flux reads (chained to the cell's neighbours and the globals), the globals.
@@ -613,16 +688,16 @@ PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, con
         const int nvc = (int)ns * nc_ + ng_;
         const double *dq = &dQ_[dQOffset_[L]];
         for (int g = 0; g < ng_; ++g) {
-          for (int j = 0; j < nc_; ++j) globalRowAt(o, g, L, j) += RG[g].dx(j);
-          for (int l = 0; l < ng_; ++l) globalGlobal[g * ng_ + l] += RG[g].dx(g0 + l);
+          for (int i = 0; i < nsc; ++i) globalRowAt(o, g, L, comps[i]) += RG[g].dx(i);
+          for (int l = 0; l < ng_ && seeds.globals; ++l) globalGlobal[g * ng_ + l] += RG[g].dx(g0 + l);
           for (int e = 0; e < nq; ++e) {
-            const double a = RG[g].dx(nc_ + e);
+            const double a = RG[g].dx(nsc + e);
             if (a == 0.0) continue;
-            const double *row = &dq[(size_t)fluxGradients_[e] * nvc];
+            const double *row = &dq[(size_t)seeds.flux[e] * nvc];
             for (size_t s = 0; s < ns; ++s)
               for (int j = 0; j < nc_; ++j)
                 globalRowAt(o, g, s ? neighbours_[L][s - 1] : L, j) += a * row[s * nc_ + j];
-            for (int k = 0; k < ng_; ++k) globalGlobal[g * ng_ + k] += a * row[ns * nc_ + k];
+            for (int k = 0; k < ng_ && seeds.globals; ++k) globalGlobal[g * ng_ + k] += a * row[ns * nc_ + k];
           }
         }
       }
@@ -633,37 +708,37 @@ PetscErrorCode Assembler::jacobianT(const StepContext &ctx, PetscReal shift, con
 
   for (size_t o = 0; o < ownedCells_.size(); ++o) {
     const PetscInt c = ownedCells_[o];
-    const int g0 = 2 * nc_ + qd, nvar = g0 + 2 * ng_;
+    const int nqc = (int)seeds.cell.size(), g0 = 2 * nsc + nqc, nvar = g0 + 2 * ng_;
     const double *u = cellState(U, c), *ud = &Udot[ownedIndex_[c]];
-    for (int k = 0; k < nc_; ++k) {
-      UL[k] = AD(nvar, k, u[k]);
-      Udad[k] = AD(nvar, nc_ + k, ud[k]);
-    }
-    for (int m = 0; m < qd; ++m) QL[m] = AD(nvar, 2 * nc_ + m, Q_[(size_t)c * qd + m]);
+    seedState(u, nvar, 0, UL);
+    seedState(ud, nvar, nsc, Udad);
+    for (int m = 0; m < qd; ++m) QL[m] = AD(Q_[(size_t)c * qd + m]);
+    for (int e = 0; e < nqc; ++e)
+      QL[seeds.cell[e]] = AD(nvar, 2 * nsc + e, Q_[(size_t)c * qd + seeds.cell[e]]);
     seedGlobals(nvar, g0, g0 + ng_);
     phys_.cellResidual(mesh_.cells[c], UL.data(), Udad.data(), QL.data(), GA.data(), GdA.data(), ctx,
                        Fad.data());
     blk.reset(nc_, ng_);
     registerStencil(c);
     blk.zero();
-    for (int r = 0; r < nc_; ++r)
-      for (int j = 0; j < nc_; ++j) blk.at(r, 0, j) += Fad[r].dx(j) + shift * Fad[r].dx(nc_ + j);
+    for (int r : rows)
+      for (int i = 0; i < nsc; ++i) blk.at(r, 0, comps[i]) += Fad[r].dx(i) + shift * Fad[r].dx(nsc + i);
     addGlobalColumns(g0, g0 + ng_);
-    chainGradients(c, 2 * nc_, cellGradients_);
+    chainGradients(c, 2 * nsc, seeds.cell);
     PetscCall(insert(c, 1.0));
     if (!ng_) continue;
     // this cell's part of the global rows: its own unknowns and the globals
-    const int nv = nc_ + ng_;
-    for (int k = 0; k < nc_; ++k) UL[k] = AD(nv, k, u[k]);
-    seedGlobals(nv, nc_);
+    const int nv = nsc + ng_;
+    seedState(u, nv, 0, UL);
+    seedGlobals(nv, nsc);
     for (auto &r : RG) r = 0.0;
     phys_.cellGlobalResidual(mesh_.cells[c], UL.data(), GA.data(), ctx, RG.data());
     for (int g = 0; g < ng_; ++g) {
-      for (int j = 0; j < nc_; ++j) globalRowAt(o, g, c, j) += RG[g].dx(j);
-      for (int l = 0; l < ng_; ++l) globalGlobal[g * ng_ + l] += RG[g].dx(nc_ + l);
+      for (int i = 0; i < nsc; ++i) globalRowAt(o, g, c, comps[i]) += RG[g].dx(i);
+      for (int l = 0; l < ng_ && seeds.globals; ++l) globalGlobal[g * ng_ + l] += RG[g].dx(nsc + l);
     }
   }
-  if (ng_ > 0 && gOwned_ >= 0) { // the globals' own part of their rows, once
+  if (ng_ > 0 && gOwned_ >= 0 && seeds.globals) { // the globals' own part of their rows, once
     seedGlobals(2 * ng_, 0, ng_);
     for (auto &r : RG) r = 0.0;
     phys_.globalResidual(GA.data(), GdA.data(), ctx, RG.data());
