@@ -89,6 +89,64 @@ private:
   Layout layout_;
 };
 
+// A leader whose face flux reads a follower's gradient, with the follower marked one anyway: the
+// followers' Jacobian, whose AD pass seeds the followers' columns only, must still see that row's
+// derivative by them (through the gradient's chain rule) and stop the run naming both fields.
+class LeaderReadsAFollower : public PhysicsT<LeaderReadsAFollower> {
+public:
+  static PetscErrorCode create(MPI_Comm, const Mesh &mesh, std::unique_ptr<Physics> *physics) {
+    auto m = std::make_unique<LeaderReadsAFollower>();
+    m->layout_.dim = m->dim_ = mesh.dim;
+    m->layout_.add("lead", 1, FieldRole::Fraction);
+    m->layout_.add("trail", 1, FieldRole::Material);
+    m->layout_.follow();
+    *physics = std::move(m);
+    return 0;
+  }
+  const Layout &layout() const override { return layout_; }
+  int numGradients() const override { return 2; }
+  bool boundaryInGradient(int, int) const override { return true; }
+  void initialState(const CellGeom &c, double *U) const override {
+    U[0] = 1 + 0.3 * std::sin(3 * c.x[0]) * std::cos(2 * c.x[1]);
+    U[1] = 0.5 + 0.2 * std::cos(4 * c.x[0] + c.x[1]);
+  }
+  template <class S>
+  void faceDifferencesT(const FaceGeom &, const CellGeom &, const CellGeom &, const S *UL, const S *UR,
+                        const S *, const StepContext &, S *d) const {
+    for (int k = 0; k < 2; ++k) d[k] = UR[k] - UL[k];
+  }
+  template <class S>
+  void boundaryDifferencesT(const FaceGeom &, const CellGeom &, const S *UP, const S *, const StepContext &,
+                            S *d) const {
+    for (int k = 0; k < 2; ++k) d[k] = 0.5 - UP[k];
+  }
+  template <class S>
+  void interiorFluxT(const FaceGeom &f, const CellGeom &, const CellGeom &, const S *UL, const S *UR,
+                     const S *QL, const S *QR, const S *, const StepContext &, S *F) const {
+    S trailNormal = 0.0; // the follower's face gradient along the normal
+    for (int k = 0; k < dim_; ++k)
+      trailNormal += ((1 - f.lambda) * QL[dim_ + k] + f.lambda * QR[dim_ + k]) * f.n[k];
+    F[0] = f.area * (-0.1 * (UR[0] - UL[0]) / f.dist + 0.05 * trailNormal);
+    F[1] = f.area * (-0.1 * (UR[1] - UL[1]) / f.dist);
+  }
+  template <class S>
+  void boundaryFluxT(const FaceGeom &, const CellGeom &, const S *, const S *, const S *, const StepContext &,
+                     S *F) const {
+    F[0] = 0.0;
+    F[1] = 0.0;
+  }
+  template <class S>
+  void cellResidualT(const CellGeom &c, const S *U, const S *Udot, const S *, const S *, const S *,
+                     const StepContext &, S *R) const {
+    R[0] = c.volume * (Udot[0] + U[0] * U[0]);
+    R[1] = c.volume * (Udot[1] + U[1] - U[0]); // a follower may read the leaders
+  }
+
+private:
+  Layout layout_;
+  int dim_ = 2;
+};
+
 } // namespace
 
 TEST(Jacobian, GlobalsInEveryKernel) {
@@ -376,4 +434,33 @@ TEST(Jacobian, FollowersSplitOffKeepEachPartExact) {
   EXPECT_GT(followersNorm, 0.0);
   MatDestroy(&Jf);
   for (Vec *w : {&Udot, &v, &vf, &mask, &Jv, &D}) VecDestroy(w);
+}
+
+TEST(Jacobian, FollowersContractViolationStopsTheRun) {
+  ASSERT_EQ(RegisterPhysics("leader-reads-a-follower", LeaderReadsAFollower::create), 0);
+  auto sim = test::Scene("-holdfast_physics leader-reads-a-follower -dm_plex_box_faces 6,5 -holdfast_dt 0.1 "
+                         "-holdfast_time_end 0.1 -holdfast_output out/test_jacobian -pc_type lu",
+                         false);
+  ASSERT_TRUE(sim->followersAfter());
+  TS ts = sim->ts();
+  Vec U = sim->solution(), Udot;
+  VecDuplicate(U, &Udot);
+  VecSet(Udot, 0.0);
+  Mat Jf;
+  ASSERT_EQ(sim->assembler().createMatrix(&Jf, Assembler::Stencil::Exact, Assembler::Part::Followers), 0);
+  PetscReal t, dt;
+  TSGetTime(ts, &t);
+  TSGetTimeStep(ts, &dt);
+  PetscPushErrorHandler(PetscReturnErrorHandler, NULL); // the expected error, without its traceback
+  const PetscErrorCode ierr = sim->evaluateJacobian(t, dt, 1.0 / dt, U, Udot, nullptr, nullptr, 0, -1, Jf);
+  PetscPopErrorHandler();
+  EXPECT_EQ(ierr, PETSC_ERR_ARG_INCOMP);
+  char *message = nullptr;
+  PetscErrorMessage(ierr, NULL, &message);
+  const std::string text = message ? message : "";
+  PetscPrintf(PETSC_COMM_WORLD, "the contract check: %s\n", text.c_str());
+  EXPECT_NE(text.find("Field trail is a follower"), std::string::npos);
+  EXPECT_NE(text.find("the equation of lead reads it"), std::string::npos);
+  MatDestroy(&Jf);
+  VecDestroy(&Udot);
 }
