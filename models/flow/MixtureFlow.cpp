@@ -6,8 +6,8 @@
 #include "models/flow/PressureLevelTerm.hpp"
 #include "models/flow/RhieChowContinuity.hpp"
 #include "models/granular/DisplacementTerm.hpp"
-#include "models/granular/PlasticStrainTerm.hpp"
 #include "models/granular/DruckerPragerStress.hpp"
+#include "models/granular/PlasticStrainTerm.hpp"
 #include "models/granular/SolidVelocityTerm.hpp"
 #include "models/flow/WallForce.hpp"
 #include "models/frame/RollingFrame.hpp"
@@ -332,8 +332,8 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
 
 void MixtureFlow::setMonitors() {
   int next = (int)flowMonitors().size();
-  const bool hold = body_.frame != nullptr || layout_.find(FieldRole::Displacement) >= 0 ||
-                    layout_.find(FieldRole::Material) >= 0;
+  const int plastic = layout_.indexOf("plastic_strain");
+  const bool hold = body_.frame != nullptr || layout_.find(FieldRole::Displacement) >= 0 || plastic >= 0;
   if (ic_ >= 0 && hold) {
     mon_.cog = next;
     next += 2;
@@ -352,7 +352,6 @@ void MixtureFlow::setMonitors() {
     }
     if (mon_.strainDerived >= 0) mon_.strain = next++;
   }
-  const int plastic = layout_.find(FieldRole::Material);
   if (plastic >= 0) {
     mon_.plasticField = layout_.fields[plastic].offset;
     mon_.plastic = next++;

@@ -19,8 +19,8 @@ namespace holdfast {
 class PlasticStrainTerm : public FlowTermT<PlasticStrainTerm> {
 public:
   // Adds the field; the flow's smoothed upwind switch (which outlives the term) weighs the faces of an
-  // elliptic solid velocity's flux.
-  // The rate's floor is the rheology's (-granular_strain_rate_floor, listed by -help with it).
+  // elliptic solid velocity's flux. The rate's floor is the rheology's (-granular_strain_rate_floor,
+  // listed by -help with it).
   static PetscErrorCode create(Layout *layout, const UpwindWeight *upwind, std::unique_ptr<FlowTerm> *term);
 
   bool faceReadsGradient(int q) const override { return q != ig_; } // an upwind face value
