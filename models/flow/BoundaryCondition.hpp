@@ -30,7 +30,7 @@ struct BoundaryCondition {
   double water = 0;                     // water fraction entering through an inlet or outlet [-]
   // Inflow through an outlet enters with its dynamic pressure taken from the outlet's: p - rho u_n^2 / 2
   // where u_n < 0 (OpenFOAM's totalPressure). With the static pressure alone an opening's corner sucks in
-  // jets that nothing slows (60-80 m/s of air into the rolling hold's hatch).
+  // jets that nothing slows (the rolling hold's hatch: docs/rolling-hold.md).
   bool totalPressure = false;
   bool exactVelocity = false; // velocity from the manufactured solution (verification)
 
