@@ -15,7 +15,8 @@ function(holdfast_mpi_test name exe)
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 endfunction()
 
-holdfast_test(unit_closures unit/test_closures.cpp unit/test_granular_closures.cpp unit/test_rolling_frame.cpp)
+holdfast_test(unit_closures unit/test_closures.cpp unit/test_granular_closures.cpp unit/test_rolling_frame.cpp
+              unit/test_line_search.cpp)
 add_test(NAME unit_closures COMMAND unit_closures)
 
 holdfast_test(verify_jacobian verification/test_jacobian.cpp)

@@ -1,5 +1,6 @@
 #include "holdfast/Simulation.hpp"
 #include "holdfast/Output.hpp"
+#include "holdfast/RefiningSecantLineSearch.hpp"
 #include "holdfast/Xdmf.hpp"
 #include "holdfast/SimpleSolver.hpp"
 #include "holdfast/SolverDefaults.hpp"
@@ -35,6 +36,7 @@ Simulation::~Simulation() {
 
 PetscErrorCode Simulation::setUp(MPI_Comm comm) {
   comm_ = comm;
+  PetscCall(RegisterRefiningSecantLineSearch());
   char dir[PETSC_MAX_PATH_LEN];
   std::snprintf(dir, sizeof dir, "%s", opt_.outputDir.c_str());
   PetscBool quiet = PETSC_FALSE;

@@ -116,6 +116,8 @@ bad = [
     ("the displacement after the step under IDA", ["-holdfast_physics", "granular", "-granular_displacement",
                                                    "-holdfast_integrator", "ida", "-holdfast_followers", "after"],
      r"-holdfast_followers after needs the monolithic driver.*-holdfast_followers coupled"),
+    ("a line search share of one half", ["-snes_linesearch_type", "l2refine", "-snes_linesearch_l2refine_share",
+                                         "0.5"], r"-snes_linesearch_l2refine_share must lie in \[0, 0.5\)"),
 ]
 for name, args, pattern in bad:
     out = "bad_" + re.sub(r"\W", "_", name)

@@ -1,0 +1,223 @@
+#include "holdfast/RefiningSecantLineSearch.hpp"
+// The line search's type needs PETSc's private header to set its operations: SNESLineSearchRegister takes
+// a constructor that fills them, as PETSc's own types do.
+#include <petsc/private/linesearchimpl.h>
+
+namespace holdfast {
+namespace {
+
+struct Settings {
+  PetscReal share = 0.1; // the bracket's share below which its parabola's minimum is probed for
+};
+
+// ||F(P(X - lambda Y))||^2 through the VI's projection and norm where the solver is a VI.
+PetscErrorCode SquaredNorm(SNESLineSearch ls, SNES snes, PetscReal lambda, PetscReal gnorm, PetscReal *f) {
+  Vec X, F, Y, W;
+  PetscCall(SNESLineSearchGetVecs(ls, &X, &F, &Y, &W, NULL));
+  PetscCall(VecWAXPY(W, -lambda, Y, X));
+  if (ls->ops->viproject) PetscCall((*ls->ops->viproject)(snes, W));
+  PetscCall((*ls->ops->snesfunc)(snes, W, F));
+  PetscReal norm = gnorm;
+  if (ls->ops->vinorm)
+    PetscCall((*ls->ops->vinorm)(snes, F, W, &norm));
+  else
+    PetscCall(VecNorm(F, NORM_2, &norm));
+  *f = norm * norm;
+  return 0;
+}
+
+// The bracket [0, h] with f0 = f(0): evaluates f(h/2) and f(h), halving h (never to reach it again) while
+// either is not finite. Returns the parabola's minimum as l2's secant update from h computes it, unclipped,
+// and the value at the midpoint.
+PetscErrorCode FitBracket(SNESLineSearch ls, SNES snes, PetscReal gnorm, PetscReal f0, PetscReal *h,
+                          PetscReal *maxstep, PetscReal steptol, PetscViewer monitor, PetscReal *vertex,
+                          PetscReal *fm, PetscBool *failed) {
+  PetscReal f1;
+  *failed = PETSC_FALSE;
+  while (true) {
+    PetscCall(SquaredNorm(ls, snes, 0.5 * *h, gnorm, fm));
+    PetscCall(SquaredNorm(ls, snes, *h, gnorm, &f1));
+    if (!PetscIsInfOrNanReal(*fm) && !PetscIsInfOrNanReal(f1)) break;
+    if (*h <= steptol) {
+      *failed = PETSC_TRUE;
+      return 0;
+    }
+    *maxstep = 0.95 * *h;
+    *h *= 0.5;
+  }
+  if (monitor) {
+    PetscCall(PetscViewerASCIIAddTab(monitor, ((PetscObject)ls)->tablevel));
+    PetscCall(PetscViewerASCIIPrintf(monitor,
+                                     "    Line search: lambdas = [%g, %g, 0], fnorms = [%g, %g, %g]\n",
+                                     (double)*h, (double)(0.5 * *h), (double)PetscSqrtReal(f1),
+                                     (double)PetscSqrtReal(*fm), (double)PetscSqrtReal(f0)));
+    PetscCall(PetscViewerASCIISubtractTab(monitor, ((PetscObject)ls)->tablevel));
+  }
+  // one-sided second-order differences at the ends, their difference the second derivative
+  const PetscReal d1 = (3 * f1 - 4 * *fm + f0) / *h, d0 = (-3 * f0 + 4 * *fm - f1) / *h, d2 = (d1 - d0) / *h;
+  if (d2 > 0)
+    *vertex = *h - d1 / d2;
+  else if (d2 < 0)
+    *vertex = *h + d1 / d2;
+  else
+    *vertex = *h;
+  return 0;
+}
+
+// The minimum of the parabola through (a, fa), (b, fb), (c, fc), a < b < c with fb below fa and fc.
+PetscReal BracketedVertex(PetscReal a, PetscReal fa, PetscReal b, PetscReal fb, PetscReal c, PetscReal fc) {
+  const PetscReal p = (b - a) * (b - a) * (fb - fc) - (b - c) * (b - c) * (fb - fa);
+  const PetscReal q = (b - a) * (fb - fc) - (b - c) * (fb - fa);
+  return b - 0.5 * p / q;
+}
+
+PetscErrorCode MonitorProbe(SNESLineSearch ls, PetscViewer monitor, PetscReal lambda, PetscReal f) {
+  if (!monitor) return 0;
+  PetscCall(PetscViewerASCIIAddTab(monitor, ((PetscObject)ls)->tablevel));
+  PetscCall(PetscViewerASCIIPrintf(monitor, "    Line search: probe lambda = %g, fnorm = %g\n",
+                                   (double)lambda, (double)PetscSqrtReal(f)));
+  PetscCall(PetscViewerASCIISubtractTab(monitor, ((PetscObject)ls)->tablevel));
+  return 0;
+}
+
+// Where the first parabola failed, with f(c) above f0: probes towards 0 for a point below f0, then narrows
+// the bracket (0, that point, c) by successive parabolas; at most `evaluations` residuals. Returns the
+// lowest point found (the last probe if none lies below f0).
+PetscErrorCode MinimiseNearZero(SNESLineSearch ls, SNES snes, PetscReal gnorm, PetscReal f0, PetscReal t,
+                                PetscReal c, PetscReal fc, PetscReal steptol, PetscInt evaluations,
+                                PetscViewer monitor, PetscReal *lambda) {
+  PetscInt used = 0;
+  PetscReal ft = PETSC_INFINITY;
+  while (true) {
+    PetscCall(SquaredNorm(ls, snes, t, gnorm, &ft));
+    PetscCall(MonitorProbe(ls, monitor, t, ft));
+    ++used;
+    *lambda = t;
+    if (!PetscIsInfOrNanReal(ft) && ft < f0) break;
+    if (used == evaluations || t / 8 <= steptol) return 0;
+    if (!PetscIsInfOrNanReal(ft)) c = t, fc = ft;
+    t /= 8;
+  }
+  PetscReal a = 0, fa = f0, b = t, fb = ft;
+  for (; used < evaluations; ++used) {
+    const PetscReal u = BracketedVertex(a, fa, b, fb, c, fc);
+    if (!(u > a && u < c) || PetscAbsReal(u - b) < 0.01 * (c - a)) break;
+    PetscReal fu;
+    PetscCall(SquaredNorm(ls, snes, u, gnorm, &fu));
+    PetscCall(MonitorProbe(ls, monitor, u, fu));
+    if (fu < fb) {
+      if (u < b)
+        c = b, fc = fb;
+      else
+        a = b, fa = fb;
+      b = u, fb = fu;
+    } else if (u < b) {
+      a = u, fa = fu;
+    } else {
+      c = u, fc = fu;
+    }
+  }
+  *lambda = b;
+  return 0;
+}
+
+PetscErrorCode Apply(SNESLineSearch ls) {
+  Vec X, F, Y, W;
+  SNES snes;
+  PetscReal xnorm, gnorm, ynorm, lambda, steptol, maxstep, rtol, atol, ltol;
+  PetscInt probes; // residual evaluations beyond the first parabola's, at most
+  PetscViewer monitor;
+  PetscBool changedY, changedW, failed;
+  const auto *settings = static_cast<const Settings *>(ls->data);
+  PetscCall(SNESLineSearchGetVecs(ls, &X, &F, &Y, &W, NULL));
+  PetscCall(SNESLineSearchGetNorms(ls, &xnorm, &gnorm, &ynorm));
+  PetscCall(SNESLineSearchGetLambda(ls, &lambda));
+  PetscCall(SNESLineSearchGetSNES(ls, &snes));
+  PetscCall(SNESLineSearchGetTolerances(ls, &steptol, &maxstep, &rtol, &atol, &ltol, &probes));
+  PetscCall(SNESLineSearchGetDefaultMonitor(ls, &monitor));
+  PetscCall(SNESLineSearchSetReason(ls, SNES_LINESEARCH_SUCCEEDED));
+  PetscCall(SNESLineSearchPreCheck(ls, X, Y, &changedY));
+
+  const PetscReal f0 = gnorm * gnorm;
+  PetscReal h = lambda, vertex = 0, fm = 0;
+  PetscCall(FitBracket(ls, snes, gnorm, f0, &h, &maxstep, steptol, monitor, &vertex, &fm, &failed));
+  if (failed) {
+    PetscCall(SNESLineSearchSetReason(ls, SNES_LINESEARCH_FAILED_REDUCT));
+    return 0;
+  }
+  lambda = vertex < steptol ? 0.5 * h : vertex;
+  if (PetscIsInfOrNanReal(lambda) || lambda > maxstep) lambda = h;
+  // The parabola's minimum in the bracket's first part (or below 0) while the residual grew at its
+  // midpoint: three points half a bracket apart cannot tell the residual's descent near 0 from its growth
+  // beyond.
+  if (vertex < settings->share * h && fm > f0 && probes > 0)
+    PetscCall(MinimiseNearZero(ls, snes, gnorm, f0, vertex > steptol ? vertex : h / 16, 0.5 * h, fm, steptol,
+                               probes, monitor, &lambda));
+
+  PetscCall(VecWAXPY(W, -lambda, Y, X));
+  if (ls->ops->viproject) PetscCall((*ls->ops->viproject)(snes, W));
+  PetscCall(SNESLineSearchPostCheck(ls, X, Y, W, &changedY, &changedW));
+  if (changedY) {
+    PetscCall(VecAXPY(X, -lambda, Y));
+    if (ls->ops->viproject) PetscCall((*ls->ops->viproject)(snes, X));
+  } else {
+    PetscCall(VecCopy(W, X));
+  }
+  PetscCall((*ls->ops->snesfunc)(snes, X, F));
+  PetscCall(SNESLineSearchSetLambda(ls, lambda));
+  PetscCall(SNESLineSearchComputeNorms(ls));
+  PetscCall(SNESLineSearchGetNorms(ls, &xnorm, &gnorm, &ynorm));
+  if (monitor) {
+    PetscCall(PetscViewerASCIIAddTab(monitor, ((PetscObject)ls)->tablevel));
+    PetscCall(PetscViewerASCIIPrintf(monitor, "    Line search terminated: lambda = %g, fnorms = %g\n",
+                                     (double)lambda, (double)gnorm));
+    PetscCall(PetscViewerASCIISubtractTab(monitor, ((PetscObject)ls)->tablevel));
+  }
+  if (lambda <= steptol) PetscCall(SNESLineSearchSetReason(ls, SNES_LINESEARCH_FAILED_REDUCT));
+  return 0;
+}
+
+PetscErrorCode SetFromOptions(SNESLineSearch ls, PetscOptionItems *PetscOptionsObject) {
+  auto *settings = static_cast<Settings *>(ls->data);
+  PetscOptionsHeadBegin(PetscOptionsObject, "holdfast's refining secant line search (l2refine)");
+  PetscCall(PetscOptionsReal("-snes_linesearch_l2refine_share",
+                             "The bracket's share below which its parabola's minimum is probed for [-]; "
+                             "-snes_linesearch_max_it residual evaluations beyond the first parabola at most",
+                             "RegisterRefiningSecantLineSearch", settings->share, &settings->share, NULL));
+  PetscOptionsHeadEnd();
+  PetscCheck(settings->share >= 0 && settings->share < 0.5, PetscObjectComm((PetscObject)ls),
+             PETSC_ERR_ARG_OUTOFRANGE, "-snes_linesearch_l2refine_share must lie in [0, 0.5), got %g",
+             (double)settings->share);
+  PetscCheck(ls->max_its >= 0, PetscObjectComm((PetscObject)ls), PETSC_ERR_ARG_OUTOFRANGE,
+             "-snes_linesearch_max_it must not be negative with l2refine, got %" PetscInt_FMT, ls->max_its);
+  return 0;
+}
+
+PetscErrorCode Destroy(SNESLineSearch ls) {
+  delete static_cast<Settings *>(ls->data);
+  ls->data = nullptr;
+  return 0;
+}
+
+PetscErrorCode Create(SNESLineSearch ls) {
+  ls->ops->apply = Apply;
+  ls->ops->setfromoptions = SetFromOptions;
+  ls->ops->destroy = Destroy;
+  ls->ops->reset = NULL;
+  ls->ops->view = NULL;
+  ls->ops->setup = NULL;
+  ls->data = new Settings();
+  ls->max_its = 5;
+  return 0;
+}
+
+} // namespace
+
+PetscErrorCode RegisterRefiningSecantLineSearch() {
+  static bool registered = false;
+  if (!registered) PetscCall(SNESLineSearchRegister(SNESLINESEARCHL2REFINE, Create));
+  registered = true;
+  return 0;
+}
+
+} // namespace holdfast
