@@ -1,4 +1,5 @@
 #include "holdfast/Simulation.hpp"
+#include "holdfast/DivergenceTest.hpp"
 #include "holdfast/Output.hpp"
 #include "holdfast/RefiningSecantLineSearch.hpp"
 #include "holdfast/Xdmf.hpp"
@@ -464,7 +465,10 @@ PetscErrorCode Simulation::setUpSolver() {
     PetscCall(SNESGetLineSearch(snes, &ls));
     PetscBool vi;
     PetscCall(PetscObjectTypeCompareAny((PetscObject)snes, &vi, SNESVINEWTONRSLS, SNESVINEWTONSSLS, ""));
-    if (vi) PetscCall(setVariableBounds(snes));
+    if (vi) {
+      PetscCall(setVariableBounds(snes));
+      PetscCall(AddDivergenceTest(snes));
+    }
     if (partitioned || !vi)
       PetscCall(SNESLineSearchSetPreCheck(ls, partitioned ? PartitionedStep : ProjectIntoBounds, this));
   }
