@@ -10,6 +10,16 @@ struct Settings {
   PetscReal share = 0.1; // the bracket's share below which its parabola's minimum is probed for
 };
 
+// A line of -snes_linesearch_monitor, indented as PETSc's own searches indent theirs.
+template <typename... Values>
+PetscErrorCode Report(SNESLineSearch ls, PetscViewer monitor, const char *format, Values... values) {
+  if (!monitor) return 0;
+  PetscCall(PetscViewerASCIIAddTab(monitor, ((PetscObject)ls)->tablevel));
+  PetscCall(PetscViewerASCIIPrintf(monitor, format, values...));
+  PetscCall(PetscViewerASCIISubtractTab(monitor, ((PetscObject)ls)->tablevel));
+  return 0;
+}
+
 // ||F(P(X - lambda Y))||^2 through the VI's projection and norm where the solver is a VI.
 PetscErrorCode SquaredNorm(SNESLineSearch ls, SNES snes, PetscReal lambda, PetscReal gnorm, PetscReal *f) {
   Vec X, F, Y, W;
@@ -45,14 +55,9 @@ PetscErrorCode FitBracket(SNESLineSearch ls, SNES snes, PetscReal gnorm, PetscRe
     *maxstep = 0.95 * *h;
     *h *= 0.5;
   }
-  if (monitor) {
-    PetscCall(PetscViewerASCIIAddTab(monitor, ((PetscObject)ls)->tablevel));
-    PetscCall(PetscViewerASCIIPrintf(monitor,
-                                     "    Line search: lambdas = [%g, %g, 0], fnorms = [%g, %g, %g]\n",
-                                     (double)*h, (double)(0.5 * *h), (double)PetscSqrtReal(f1),
-                                     (double)PetscSqrtReal(*fm), (double)PetscSqrtReal(f0)));
-    PetscCall(PetscViewerASCIISubtractTab(monitor, ((PetscObject)ls)->tablevel));
-  }
+  PetscCall(Report(ls, monitor, "    Line search: lambdas = [%g, %g, 0], fnorms = [%g, %g, %g]\n", (double)*h,
+                   (double)(0.5 * *h), (double)PetscSqrtReal(f1), (double)PetscSqrtReal(*fm),
+                   (double)PetscSqrtReal(f0)));
   // one-sided second-order differences at the ends, their difference the second derivative
   const PetscReal d1 = (3 * f1 - 4 * *fm + f0) / *h, d0 = (-3 * f0 + 4 * *fm - f1) / *h, d2 = (d1 - d0) / *h;
   if (d2 > 0)
@@ -71,15 +76,6 @@ PetscReal BracketedVertex(PetscReal a, PetscReal fa, PetscReal b, PetscReal fb, 
   return b - 0.5 * p / q;
 }
 
-PetscErrorCode MonitorProbe(SNESLineSearch ls, PetscViewer monitor, PetscReal lambda, PetscReal f) {
-  if (!monitor) return 0;
-  PetscCall(PetscViewerASCIIAddTab(monitor, ((PetscObject)ls)->tablevel));
-  PetscCall(PetscViewerASCIIPrintf(monitor, "    Line search: probe lambda = %g, fnorm = %g\n",
-                                   (double)lambda, (double)PetscSqrtReal(f)));
-  PetscCall(PetscViewerASCIISubtractTab(monitor, ((PetscObject)ls)->tablevel));
-  return 0;
-}
-
 // Where the first parabola failed, with f(c) above f0: probes towards 0 for a point below f0, then narrows
 // the bracket (0, that point, c) by successive parabolas; at most `evaluations` residuals. Returns the
 // lowest point found (the last probe if none lies below f0).
@@ -90,7 +86,8 @@ PetscErrorCode MinimiseNearZero(SNESLineSearch ls, SNES snes, PetscReal gnorm, P
   PetscReal ft = PETSC_INFINITY;
   while (true) {
     PetscCall(SquaredNorm(ls, snes, t, gnorm, &ft));
-    PetscCall(MonitorProbe(ls, monitor, t, ft));
+    PetscCall(Report(ls, monitor, "    Line search: probe lambda = %g, fnorm = %g\n", (double)t,
+                     (double)PetscSqrtReal(ft)));
     ++used;
     *lambda = t;
     if (!PetscIsInfOrNanReal(ft) && ft < f0) break;
@@ -104,7 +101,8 @@ PetscErrorCode MinimiseNearZero(SNESLineSearch ls, SNES snes, PetscReal gnorm, P
     if (!(u > a && u < c) || PetscAbsReal(u - b) < 0.01 * (c - a)) break;
     PetscReal fu;
     PetscCall(SquaredNorm(ls, snes, u, gnorm, &fu));
-    PetscCall(MonitorProbe(ls, monitor, u, fu));
+    PetscCall(Report(ls, monitor, "    Line search: probe lambda = %g, fnorm = %g\n", (double)u,
+                     (double)PetscSqrtReal(fu)));
     if (fu < fb) {
       if (u < b)
         c = b, fc = fb;
@@ -167,12 +165,8 @@ PetscErrorCode Apply(SNESLineSearch ls) {
   PetscCall(SNESLineSearchSetLambda(ls, lambda));
   PetscCall(SNESLineSearchComputeNorms(ls));
   PetscCall(SNESLineSearchGetNorms(ls, &xnorm, &gnorm, &ynorm));
-  if (monitor) {
-    PetscCall(PetscViewerASCIIAddTab(monitor, ((PetscObject)ls)->tablevel));
-    PetscCall(PetscViewerASCIIPrintf(monitor, "    Line search terminated: lambda = %g, fnorms = %g\n",
-                                     (double)lambda, (double)gnorm));
-    PetscCall(PetscViewerASCIISubtractTab(monitor, ((PetscObject)ls)->tablevel));
-  }
+  PetscCall(Report(ls, monitor, "    Line search terminated: lambda = %g, fnorms = %g\n", (double)lambda,
+                   (double)gnorm));
   if (lambda <= steptol) PetscCall(SNESLineSearchSetReason(ls, SNES_LINESEARCH_FAILED_REDUCT));
   return 0;
 }
