@@ -124,9 +124,10 @@ TEST(Hold, SlidingCargoConvergesAtTheFullStep) {
               "moved %.3f m, its volume by %.2e\n",
               (int)series.rows.size() - 1, rejected, newton / (series.rows.size() - 1.0), shift, volume);
   EXPECT_EQ(rejected, 0);
-  EXPECT_LT(newton, 6 * ((int)series.rows.size() - 1)); // measured 5.11 a step (5.15 in session 16)
-  EXPECT_GT(std::fabs(shift), 2.0);                     // measured 3.03 m: the cargo slides
-  EXPECT_LT(std::fabs(volume), 1e-4);                   // measured 7e-5: soil mist through the open top
+  // measured 4.06 a step from the last state (hold.opts), 5.11 from the extrapolated one
+  EXPECT_LT(newton, 4.5 * (series.rows.size() - 1));
+  EXPECT_GT(std::fabs(shift), 2.0);   // measured 3.03 m: the cargo slides
+  EXPECT_LT(std::fabs(volume), 1e-4); // measured 7e-5: soil mist through the open top
 }
 
 namespace {
@@ -203,7 +204,7 @@ TEST(Hull, PartitionedCouplingConvergesToTheMonolithicSolution) {
               "roll angle at 0.3 s: monolithic %.9f deg (%d iterations), partitioned %.9f deg (%d)\n",
               angle[0], iterations[0], angle[1], iterations[1]);
   EXPECT_NEAR(angle[1], angle[0], 1e-6);       // measured 3e-7 deg
-  EXPECT_GT(iterations[1], 2 * iterations[0]); // measured 57 against 23 iterations
+  EXPECT_GT(iterations[1], 2 * iterations[0]); // measured 73 against 34 iterations
 }
 
 TEST(Hull, SlackTankHeelsWithTheFreeSurfaceCorrection) {
