@@ -398,7 +398,7 @@ PetscErrorCode Simulation::setUpSolver() {
   PetscCall(SetSolverDefaults(physics_->layout()));
   const char *drivers[] = {"monolithic", "simple"}, *predictors[] = {"none", "linear"},
              *couplings[] = {"monolithic", "partitioned"};
-  PetscInt driver = 0, predictor = 1, coupling = 0;
+  PetscInt driver = 0, predictor = 1, coupling = 0, stall = 0;
   PetscReal relaxation = 0.025;
   PetscOptionsBegin(comm_, NULL, "Driver", "holdfast");
   PetscCall(PetscOptionsEList("-holdfast_driver",
@@ -418,7 +418,15 @@ PetscErrorCode Simulation::setUpSolver() {
                              "Partitioned coupling: the share of their step the globals take in each iterate "
                              "(the thesis' 0.025) [-]",
                              NULL, relaxation, &relaxation, NULL));
+  PetscCall(
+      PetscOptionsInt("-holdfast_stall_iterations",
+                      "VI Newton (-snes_type vinewton*) of the monolithic coupling: a solve whose residual "
+                      "has not halved over this many iterations fails (DIVERGED_LOCAL_MIN) and its step is "
+                      "retried smaller; 0 for never [-]",
+                      NULL, stall, &stall, NULL));
   PetscOptionsEnd();
+  PetscCheck(stall >= 0, comm_, PETSC_ERR_ARG_OUTOFRANGE,
+             "-holdfast_stall_iterations must not be negative, got %" PetscInt_FMT, stall);
   PetscCall(chooseFollowers(driver == 0));
   PetscCall(TSCreate(comm_, &ts_));
   PetscCall(TSSetDM(ts_, mesh_.dm));
@@ -467,7 +475,8 @@ PetscErrorCode Simulation::setUpSolver() {
     PetscCall(PetscObjectTypeCompareAny((PetscObject)snes, &vi, SNESVINEWTONRSLS, SNESVINEWTONSSLS, ""));
     if (vi) {
       PetscCall(setVariableBounds(snes));
-      PetscCall(AddDivergenceTest(snes));
+      // the partitioned coupling converges linearly, by its under-relaxation: no stall test for it
+      PetscCall(AddDivergenceTest(snes, partitioned ? 0 : stall));
     }
     if (partitioned || !vi)
       PetscCall(SNESLineSearchSetPreCheck(ls, partitioned ? PartitionedStep : ProjectIntoBounds, this));

@@ -118,6 +118,8 @@ bad = [
      r"-holdfast_followers after needs the monolithic driver.*-holdfast_followers coupled"),
     ("a line search share of one half", ["-snes_linesearch_type", "l2refine", "-snes_linesearch_l2refine_share",
                                          "0.5"], r"-snes_linesearch_l2refine_share must lie in \[0, 0.5\)"),
+    ("a negative stall window", ["-holdfast_stall_iterations", "-1"],
+     r"-holdfast_stall_iterations must not be negative"),
 ]
 for name, args, pattern in bad:
     out = "bad_" + re.sub(r"\W", "_", name)

@@ -186,12 +186,14 @@ TEST(Hull, JacobianOfTheHullRows) {
 TEST(Hull, PartitionedCouplingConvergesToTheMonolithicSolution) {
   // The rigid cargo's free roll, three steps: the hull's angle after each coupling, monolithic and
   // partitioned (the globals under-relaxed by 0.4; each Newton iterate moves the cargo with the hull frozen
-  // and the hull with the cargo frozen), to the same SNES tolerance.
+  // and the hull with the cargo frozen), to the same SNES tolerance. Near that tolerance, 1e-10, round-off
+  // keeps the residual from halving every 10 iterations, so hold.opts' stall test is off.
   double angle[2];
   int iterations[2];
   for (int p = 0; p < 2; ++p) {
     auto sim = test::Scene(HullScene("-granular_cohesion 1e6 -hull_roll_initial 2 -holdfast_dt 0.1 "
-                                     "-holdfast_time_end 0.3 -snes_max_it 200 -snes_rtol 1e-10 " +
+                                     "-holdfast_time_end 0.3 -snes_max_it 200 -snes_rtol 1e-10 "
+                                     "-holdfast_stall_iterations 0 " +
                                      std::string(p ? "-holdfast_globals_coupling partitioned "
                                                      "-holdfast_globals_relaxation 0.4"
                                                    : "")));
