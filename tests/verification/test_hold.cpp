@@ -124,8 +124,9 @@ TEST(Hold, SlidingCargoConvergesAtTheFullStep) {
               "moved %.3f m, its volume by %.2e\n",
               (int)series.rows.size() - 1, rejected, newton / (series.rows.size() - 1.0), shift, volume);
   EXPECT_EQ(rejected, 0);
-  // measured 4.06 a step from the last state (hold.opts), 5.11 from the extrapolated one
-  EXPECT_LT(newton, 4.5 * (series.rows.size() - 1));
+  // measured 3.57 a step with HRIC's rounded corners (hold.opts), 4.06 with sharp ones, 5.11 from the
+  // extrapolated start
+  EXPECT_LT(newton, 4.0 * (series.rows.size() - 1));
   EXPECT_GT(std::fabs(shift), 2.0);   // measured 3.03 m: the cargo slides
   EXPECT_LT(std::fabs(volume), 1e-4); // measured 7e-5: soil mist through the open top
 }
@@ -187,13 +188,15 @@ TEST(Hull, PartitionedCouplingConvergesToTheMonolithicSolution) {
   // The rigid cargo's free roll, three steps: the hull's angle after each coupling, monolithic and
   // partitioned (the globals under-relaxed by 0.4; each Newton iterate moves the cargo with the hull frozen
   // and the hull with the cargo frozen), to the same SNES tolerance. Near that tolerance, 1e-10, round-off
-  // keeps the residual from halving every 10 iterations, so hold.opts' stall test is off.
+  // keeps the residual from halving every 10 iterations, so hold.opts' stall test is off. HRIC's corners are
+  // sharp here: rounded (hold.opts), the monolithic solve creeps near 1e-10 (51 iterations on 1 rank, 91 on
+  // 2) and the comparison would measure round-off, not the coupling.
   double angle[2];
   int iterations[2];
   for (int p = 0; p < 2; ++p) {
     auto sim = test::Scene(HullScene("-granular_cohesion 1e6 -hull_roll_initial 2 -holdfast_dt 0.1 "
                                      "-holdfast_time_end 0.3 -snes_max_it 200 -snes_rtol 1e-10 "
-                                     "-holdfast_stall_iterations 0 " +
+                                     "-holdfast_stall_iterations 0 -vof_hric_smoothing 0 " +
                                      std::string(p ? "-holdfast_globals_coupling partitioned "
                                                      "-holdfast_globals_relaxation 0.4"
                                                    : "")));
