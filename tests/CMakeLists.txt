@@ -16,7 +16,8 @@ function(holdfast_mpi_test name exe)
 endfunction()
 
 holdfast_test(unit_closures unit/test_closures.cpp unit/test_granular_closures.cpp unit/test_rolling_frame.cpp
-              unit/test_line_search.cpp unit/test_divergence.cpp unit/test_stress_velocity.cpp)
+              unit/test_line_search.cpp unit/test_divergence.cpp unit/test_stress_velocity.cpp
+              unit/test_slsc.cpp)
 add_test(NAME unit_closures COMMAND unit_closures)
 
 holdfast_test(verify_jacobian verification/test_jacobian.cpp)
@@ -37,6 +38,8 @@ add_test(NAME cli COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_
          WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 add_test(NAME cavity_ghia COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cavity.py
          $<TARGET_FILE:holdfast> ${CMAKE_SOURCE_DIR} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+add_test(NAME schur_scaling COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_schur_scaling.py
+         $<TARGET_FILE:holdfast> WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 add_test(NAME dambreak_3d_2ranks COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_scene3d.py
          $<TARGET_FILE:holdfast> ${CMAKE_SOURCE_DIR} ${MPIEXEC_EXECUTABLE} dam-break-3d 0.06 --front 0.057
          WORKING_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,6 +1,7 @@
 #include "holdfast/Simulation.hpp"
 #include "holdfast/DivergenceTest.hpp"
 #include "holdfast/Output.hpp"
+#include "holdfast/StabilisedLeastSquaresCommutator.hpp"
 #include "holdfast/RefiningSecantLineSearch.hpp"
 #include "holdfast/Xdmf.hpp"
 #include "holdfast/SimpleSolver.hpp"
@@ -38,6 +39,7 @@ Simulation::~Simulation() {
 PetscErrorCode Simulation::setUp(MPI_Comm comm) {
   comm_ = comm;
   PetscCall(RegisterRefiningSecantLineSearch());
+  PetscCall(RegisterStabilisedLeastSquaresCommutator());
   char dir[PETSC_MAX_PATH_LEN];
   std::snprintf(dir, sizeof dir, "%s", opt_.outputDir.c_str());
   PetscBool quiet = PETSC_FALSE;

@@ -64,6 +64,7 @@ PetscErrorCode SetSolverDefaults(const Layout &layout) {
   // BoomerAMG's direct coarsest solve of a singular operator returns garbage that stalls the outer Krylov
   // solve (no reduction in 300 iterations on the cavity); smoothing there instead converges in ~22.
   if (nglobal > 0) PetscCall(SetDefault((pm + "pc_hypre_boomeramg_relax_type_coarse").c_str(), l1));
+  PetscCall(SetDefault((pm + "slsc_pc_hypre_boomeramg_relax_type_all").c_str(), l1)); // -pc_type slsc's P
   PetscCall(SetDefault("-simple_pressure_pc_hypre_boomeramg_relax_type_all", l1));
   if (pcSet) return 0; // the user's choice
   // Velocity-pressure Schur complement with the SIMPLE approximation A11 - A10 diag(A00)^-1 A01

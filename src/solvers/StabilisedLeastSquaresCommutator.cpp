@@ -1,0 +1,146 @@
+#include "holdfast/StabilisedLeastSquaresCommutator.hpp"
+// The type sets its operations as PETSc's own preconditioners do, through the private header.
+#include <petsc/private/pcimpl.h>
+
+namespace holdfast {
+namespace {
+
+struct Data {
+  KSP simple = nullptr;           // approximately inverts P, SIMPLE's matrix
+  Vec Dinv = nullptr;             // 1 / diag(A00), on the velocity split
+  Vec u1 = nullptr, u2 = nullptr; // velocity-split work vectors
+  Vec p1 = nullptr, p2 = nullptr; // pressure work vectors
+};
+
+PetscErrorCode DestroyVectors(Data *d) {
+  PetscCall(VecDestroy(&d->Dinv));
+  PetscCall(VecDestroy(&d->u1));
+  PetscCall(VecDestroy(&d->u2));
+  PetscCall(VecDestroy(&d->p1));
+  PetscCall(VecDestroy(&d->p2));
+  return 0;
+}
+
+PetscErrorCode SchurBlocks(PC pc, Mat *A00, Mat *Ap00, Mat *A01, Mat *A10, Mat *A11) {
+  Mat S;
+  PetscCall(PCGetOperators(pc, &S, NULL));
+  PetscBool schur;
+  PetscCall(PetscObjectTypeCompare((PetscObject)S, MATSCHURCOMPLEMENT, &schur));
+  PetscCheck(schur, PetscObjectComm((PetscObject)pc), PETSC_ERR_ARG_WRONG,
+             "-pc_type slsc preconditions a Schur complement: use it on the pressure split of "
+             "-pc_fieldsplit_type schur (-fieldsplit_pressure_pc_type slsc)");
+  PetscCall(MatSchurComplementGetSubMatrices(S, A00, Ap00, A01, A10, A11));
+  return 0;
+}
+
+PetscErrorCode SetUp(PC pc) {
+  Data *d = (Data *)pc->data;
+  Mat A00, Ap00, P;
+  PetscCall(SchurBlocks(pc, &A00, &Ap00, NULL, NULL, NULL));
+  PetscCall(PCGetOperators(pc, NULL, &P));
+  // The reduced-space VI solver changes the splits' sizes between iterates.
+  PetscInt nu = -1, np = -1, mu, mp;
+  if (d->Dinv) PetscCall(VecGetLocalSize(d->Dinv, &nu));
+  if (d->p1) PetscCall(VecGetLocalSize(d->p1, &np));
+  PetscCall(MatGetLocalSize(Ap00, &mu, NULL));
+  PetscCall(MatGetLocalSize(P, &mp, NULL));
+  if (nu != mu || np != mp) {
+    PetscCall(DestroyVectors(d));
+    PetscCall(MatCreateVecs(Ap00, &d->u1, &d->Dinv));
+    PetscCall(VecDuplicate(d->u1, &d->u2));
+    PetscCall(MatCreateVecs(P, &d->p1, &d->p2));
+  }
+  PetscCall(MatGetDiagonal(Ap00, d->Dinv));
+  PetscCall(VecReciprocal(d->Dinv));
+  PetscCall(KSPSetOperators(d->simple, P, P));
+  return 0;
+}
+
+PetscErrorCode Apply(PC pc, Vec x, Vec y) {
+  Data *d = (Data *)pc->data;
+  Mat A00, A01, A10, A11;
+  PetscCall(SchurBlocks(pc, &A00, NULL, &A01, &A10, &A11));
+  PetscCall(KSPSolve(d->simple, x, d->p1));
+  PetscCall(KSPCheckSolve(d->simple, pc, d->p1));
+  PetscCall(MatMult(A01, d->p1, d->u1));
+  PetscCall(VecPointwiseMult(d->u1, d->u1, d->Dinv));
+  PetscCall(MatMult(A00, d->u1, d->u2));
+  PetscCall(VecPointwiseMult(d->u2, d->u2, d->Dinv));
+  PetscCall(MatMult(A10, d->u2, d->p2));
+  if (A11) {
+    PetscCall(MatMult(A11, d->p1, y));
+    PetscCall(VecAXPY(d->p2, -1.0, y));
+  }
+  PetscCall(KSPSolve(d->simple, d->p2, y));
+  PetscCall(KSPCheckSolve(d->simple, pc, y));
+  PetscCall(VecScale(y, -1.0));
+  return 0;
+}
+
+PetscErrorCode SetFromOptions(PC pc, PetscOptionItems *) {
+  Data *d = (Data *)pc->data;
+  const char *prefix;
+  PetscCall(PCGetOptionsPrefix(pc, &prefix));
+  PetscCall(KSPSetOptionsPrefix(d->simple, prefix));
+  PetscCall(KSPAppendOptionsPrefix(d->simple, "slsc_"));
+  PetscCall(KSPSetFromOptions(d->simple));
+  return 0;
+}
+
+PetscErrorCode View(PC pc, PetscViewer viewer) {
+  Data *d = (Data *)pc->data;
+  PetscBool ascii;
+  PetscCall(PetscObjectTypeCompare((PetscObject)viewer, PETSCVIEWERASCII, &ascii));
+  if (!ascii) return 0;
+  PetscCall(PetscViewerASCIIPrintf(viewer, "  -P^-1 (A10 D^-1 A00 D^-1 A01 - A11) P^-1, D = diag(A00), "
+                                           "P = A11 - A10 D^-1 A01; P's solver:\n"));
+  PetscCall(PetscViewerASCIIPushTab(viewer));
+  PetscCall(KSPView(d->simple, viewer));
+  PetscCall(PetscViewerASCIIPopTab(viewer));
+  return 0;
+}
+
+PetscErrorCode Reset(PC pc) {
+  Data *d = (Data *)pc->data;
+  PetscCall(DestroyVectors(d));
+  PetscCall(KSPReset(d->simple));
+  return 0;
+}
+
+PetscErrorCode Destroy(PC pc) {
+  Data *d = (Data *)pc->data;
+  PetscCall(DestroyVectors(d));
+  PetscCall(KSPDestroy(&d->simple));
+  delete d;
+  pc->data = nullptr;
+  return 0;
+}
+
+PetscErrorCode Create(PC pc) {
+  Data *d = new Data;
+  pc->data = d;
+  PetscCall(KSPCreate(PetscObjectComm((PetscObject)pc), &d->simple));
+  PetscCall(PetscObjectIncrementTabLevel((PetscObject)d->simple, (PetscObject)pc, 1));
+  PetscCall(KSPSetType(d->simple, KSPPREONLY));
+  PC inner;
+  PetscCall(KSPGetPC(d->simple, &inner));
+  PetscCall(PCSetType(inner, PCHYPRE));
+  pc->ops->setup = SetUp;
+  pc->ops->apply = Apply;
+  pc->ops->setfromoptions = SetFromOptions;
+  pc->ops->view = View;
+  pc->ops->reset = Reset;
+  pc->ops->destroy = Destroy;
+  return 0;
+}
+
+} // namespace
+
+PetscErrorCode RegisterStabilisedLeastSquaresCommutator() {
+  static bool registered = false;
+  if (!registered) PetscCall(PCRegister(PCSLSC, Create));
+  registered = true;
+  return 0;
+}
+
+} // namespace holdfast
