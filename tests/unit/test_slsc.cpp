@@ -57,6 +57,19 @@ void ApplySlsc(Blocks &b, Vec x, Vec y) {
   PetscOptionsClearValue(NULL, "-slsc_test_slsc_pc_type");
 }
 
+// y = P^-1 x by LU: SIMPLE's preconditioner.
+void SolveSimple(Blocks &b, Vec x, Vec y) {
+  KSP lu;
+  KSPCreate(PETSC_COMM_SELF, &lu);
+  KSPSetOperators(lu, b.P, b.P);
+  KSPSetType(lu, KSPPREONLY);
+  PC pc;
+  KSPGetPC(lu, &pc);
+  PCSetType(pc, PCLU);
+  KSPSolve(lu, x, y);
+  KSPDestroy(&lu);
+}
+
 PetscReal RelativeDifference(Vec a, Vec b) {
   Vec d;
   VecDuplicate(a, &d);
@@ -82,16 +95,8 @@ TEST(StabilisedLeastSquaresCommutator, IsSimpleWhereTheVelocityBlockIsDiagonal) 
   VecDuplicate(x, &z);
   VecSetRandom(x, NULL);
   ApplySlsc(b, x, y);
-  KSP lu;
-  KSPCreate(PETSC_COMM_SELF, &lu);
-  KSPSetOperators(lu, b.P, b.P);
-  KSPSetType(lu, KSPPREONLY);
-  PC pc;
-  KSPGetPC(lu, &pc);
-  PCSetType(pc, PCLU);
-  KSPSolve(lu, x, z);
+  SolveSimple(b, x, z);
   EXPECT_LT(RelativeDifference(y, z), 1e-12);
-  KSPDestroy(&lu);
   VecDestroy(&x), VecDestroy(&y), VecDestroy(&z);
 }
 
@@ -112,17 +117,9 @@ TEST(StabilisedLeastSquaresCommutator, InvertsTheSchurComplementOfSquareCoupling
   MatMult(b.S, y, Sy);
   EXPECT_LT(RelativeDifference(Sy, x), 1e-12);
   // Not SIMPLE's: A00 is not diagonal, so P^-1 x misses the Schur complement's inverse.
-  KSP lu;
-  KSPCreate(PETSC_COMM_SELF, &lu);
-  KSPSetOperators(lu, b.P, b.P);
-  KSPSetType(lu, KSPPREONLY);
-  PC pc;
-  KSPGetPC(lu, &pc);
-  PCSetType(pc, PCLU);
-  KSPSolve(lu, x, y);
+  SolveSimple(b, x, y);
   MatMult(b.S, y, Sy);
   EXPECT_GT(RelativeDifference(Sy, x), 1e-2);
-  KSPDestroy(&lu);
   VecDestroy(&x), VecDestroy(&y), VecDestroy(&Sy);
 }
 
