@@ -13,7 +13,9 @@
 // checkerboard modes, which the wide-stencil A10 and A01 annihilate and only A11 couples.
 //
 // Used on the Schur split, -fieldsplit_pressure_pc_type slsc, with -pc_fieldsplit_schur_precondition selfp
-// (the split's preconditioning matrix is P). Each application solves with P twice.
+// (the split's preconditioning matrix is P). Each application solves with P twice, so P must be
+// regular: with the pressure level a multiplier (-flow_pressure_level mean) P is singular, and its
+// null-space component, amplified twice, stalls the outer Krylov solve; pin the level instead.
 //   -fieldsplit_pressure_slsc_ksp_type, -fieldsplit_pressure_slsc_pc_type   P's solver (default preonly,
 //                                                                           hypre)
 #include <petscksp.h>
