@@ -35,10 +35,10 @@ PetscErrorCode SchurBlocks(PC pc, Mat *A00, Mat *Ap00, Mat *A01, Mat *A10, Mat *
 
 PetscErrorCode SetUp(PC pc) {
   Data *d = (Data *)pc->data;
-  Mat A00, Ap00, P;
-  PetscCall(SchurBlocks(pc, &A00, &Ap00, NULL, NULL, NULL));
+  Mat Ap00, P;
+  PetscCall(SchurBlocks(pc, NULL, &Ap00, NULL, NULL, NULL));
   PetscCall(PCGetOperators(pc, NULL, &P));
-  // The reduced-space VI solver changes the splits' sizes between iterates.
+  // The work vectors follow the splits' sizes, should a new field decomposition change them.
   PetscInt nu = -1, np = -1, mu, mp;
   if (d->Dinv) PetscCall(VecGetLocalSize(d->Dinv, &nu));
   if (d->p1) PetscCall(VecGetLocalSize(d->p1, &np));
