@@ -83,8 +83,11 @@ public:
   virtual void initialGlobals(double *) const {}
   // Exact solution at x, t when the scene has one (verification); false otherwise.
   virtual bool exactSolution(const double *, double, double *) const { return false; }
-  // Courant number of a cell for a step dt, for the adaptive step (0: the physics has no transport).
-  virtual double cellCourant(const CellGeom &, const double *, double) const { return 0.0; }
+  // The velocity that carries material through a cell (the pore velocity in a porous medium), from
+  // which the adaptive step measures its Courant number; false: the physics transports nothing.
+  virtual bool transportVelocity(const CellGeom &, const double * /*U*/, double * /*v*/) const {
+    return false;
+  }
   // Scalars monitored every step (CSV columns): a value per cell from its state and gradients, reduced
   // over the mesh, or (Monitor::boundary) a value per boundary face, summed, such as the force on a wall.
   // Each writes the entries of its own monitors.

@@ -2,6 +2,7 @@
 // A run of one scene: mesh, physics, layout, assembly, the time stepper, monitors and output.
 #include "holdfast/Assembler.hpp"
 #include "holdfast/Checkpoint.hpp"
+#include "holdfast/CourantNumber.hpp"
 #include "holdfast/FieldSets.hpp"
 #include "holdfast/Mesh.hpp"
 #include "holdfast/Physics.hpp"
@@ -21,6 +22,7 @@ struct RunOptions {
   double timeStep = 1e-3; // initial step [s]
   double timeStepMax = 0; // [s], 0: no limit
   double cflMax = 0;      // Courant cap of the adaptive step, 0: fixed step
+  CourantMeasure courantMeasure = CourantMeasure::Speed;
   PetscInt maxSteps = 1000000;
   double outputInterval = 0; // simulated time between snapshots [s], 0: first and last only
   std::string outputDir = "out/run";

@@ -416,12 +416,10 @@ bool MixtureFlow::exactSolution(const double *x, double t, double *U) const {
   return true;
 }
 
-double MixtureFlow::cellCourant(const CellGeom &cell, const double *U, double dt) const {
-  // |v| dt sum(A) / (2 V) with the pore velocity v: the cell-averaged face Courant number
-  double u2 = 0;
-  for (int k = 0; k < dim_; ++k) u2 += U[k] * U[k];
+bool MixtureFlow::transportVelocity(const CellGeom &cell, const double *U, double *v) const {
   const double pore = porous_.active() ? porous_.toInterstitial(porous_.at(cell).porosity) : 1.0;
-  return pore * std::sqrt(u2) * dt * 0.5 * cell.sumArea / cell.volume;
+  for (int k = 0; k < dim_; ++k) v[k] = pore * U[k];
+  return true;
 }
 
 std::vector<Monitor> MixtureFlow::flowMonitors() const {

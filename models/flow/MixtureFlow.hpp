@@ -61,7 +61,7 @@ public:
   std::vector<std::string> derivedFields() const override;
   void cellDerived(const CellGeom &cell, const double *U, const double *Q, double time,
                    double *out) const override;
-  double cellCourant(const CellGeom &cell, const double *U, double dt) const override;
+  bool transportVelocity(const CellGeom &cell, const double *U, double *v) const override;
   void cellMonitors(const CellGeom &cell, const double *U, const double *Q, const double *G, double time,
                     double *values) const override;
   void initialGlobals(double *G) const override {

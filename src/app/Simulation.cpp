@@ -45,6 +45,8 @@ PetscErrorCode Simulation::setUp(MPI_Comm comm) {
   PetscBool quiet = PETSC_FALSE;
   const char *integrators[] = {"ts", "bdf2", "ida"};
   PetscInt integrator = 0;
+  const char *measures[] = {"speed", "flux"};
+  PetscInt measure = (PetscInt)opt_.courantMeasure;
   char restartFile[PETSC_MAX_PATH_LEN] = "";
   PetscOptionsBegin(comm, NULL, "Run control", "holdfast");
   PetscCall(PetscOptionsReal("-holdfast_time_end", "End time [s]", NULL, opt_.timeEnd, &opt_.timeEnd, NULL));
@@ -55,6 +57,12 @@ PetscErrorCode Simulation::setUp(MPI_Comm comm) {
   PetscCall(PetscOptionsReal("-holdfast_cfl_max",
                              "Courant number the adaptive step aims at, 0 for a fixed step [-]", NULL,
                              opt_.cflMax, &opt_.cflMax, NULL));
+  PetscCall(PetscOptionsEList("-holdfast_cfl_measure",
+                              "Courant number of a cell: speed, |v| dt sum(A) / (2 V), a bound over the "
+                              "velocity's direction; or flux, dt sum(|v.n| A) / (2 V), the textbook measure "
+                              "and OpenFOAM's (on a square cell half the speed measure for a velocity along "
+                              "an axis)",
+                              NULL, measures, 2, measures[measure], &measure, NULL));
   PetscCall(PetscOptionsInt("-holdfast_steps_max", "Largest number of time steps", NULL, opt_.maxSteps,
                             &opt_.maxSteps, NULL));
   PetscCall(PetscOptionsReal("-holdfast_output_interval",
@@ -92,6 +100,7 @@ PetscErrorCode Simulation::setUp(MPI_Comm comm) {
              comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-holdfast_checkpoint_interval [s] and -holdfast_checkpoint_wall [min] must be finite and not "
              "negative");
+  opt_.courantMeasure = (CourantMeasure)measure;
   opt_.bdf2 = integrator == 1;
   opt_.ida = integrator == 2;
   PetscCheck(opt_.idaRtol > 0 && opt_.idaAtol > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
@@ -833,10 +842,12 @@ PetscErrorCode Simulation::NextStep(TS ts, Simulation *sim) {
   PetscCall(TSGetSolution(ts, &U));
   const PetscScalar *u;
   double cfl = 0;
+  double v[3] = {0, 0, 0};
   PetscCall(VecGetArrayRead(U, &u));
   for (PetscInt c = 0; c < sim->mesh_.numCells; ++c) {
     const PetscInt o = sim->assembler_->ownedIndex(c);
-    if (o >= 0) cfl = std::max(cfl, sim->physics_->cellCourant(sim->mesh_.cells[c], &u[o], dt));
+    if (o >= 0 && sim->physics_->transportVelocity(sim->mesh_.cells[c], &u[o], v))
+      cfl = std::max(cfl, CellCourant(sim->opt_.courantMeasure, sim->mesh_, c, v, dt));
   }
   PetscCall(VecRestoreArrayRead(U, &u));
   double gcfl;

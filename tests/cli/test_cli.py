@@ -120,6 +120,8 @@ bad = [
                                          "0.5"], r"-snes_linesearch_l2refine_share must lie in \[0, 0.5\)"),
     ("a negative stall window", ["-holdfast_stall_iterations", "-1"],
      r"-holdfast_stall_iterations must not be negative"),
+    ("an unknown Courant measure", ["-holdfast_cfl_measure", "fluxes"],
+     r"Unknown option fluxes for -holdfast_cfl_measure. Available options: speed flux"),
 ]
 for name, args, pattern in bad:
     out = "bad_" + re.sub(r"\W", "_", name)
