@@ -27,7 +27,7 @@ TEST(CourantNumber, MeasuresOnRectangularCells) {
     EXPECT_NEAR(CellCourant(CourantMeasure::FaceFlux, mesh, c, v, dt), dt * (u / dx - w / dy), 1e-12);
     EXPECT_NEAR(CellCourant(CourantMeasure::Speed, mesh, c, v, dt), speed * dt * (1 / dx + 1 / dy), 1e-12);
   }
-  // along an axis of a square cell the speed measure is twice the flux measure
+  // along x the speed measure is 1 + dx / dy times the flux measure (twice on a square cell)
   const double along[3] = {u, 0, 0};
   EXPECT_NEAR(CellCourant(CourantMeasure::Speed, mesh, 0, along, dt) /
                   CellCourant(CourantMeasure::FaceFlux, mesh, 0, along, dt),
