@@ -91,6 +91,15 @@ private:
   void holdFollowerRows();                     // the leaders' matrices' follower rows: the identity
   // G_ from a local state and the rates from a global vector's array (null: zero), on every rank
   PetscErrorCode loadGlobals(const PetscScalar *U, const PetscScalar *Udot);
+  PetscInt cellGlobal(PetscInt c) const { return globalDof_[localIndex_[c]]; } // its first unknown's
+  size_t stencilPosition(PetscInt c, PetscInt s) const; // of cell s in owned cell c's stencil
+  void buildRing();                                     // ringCells_, ringPosition_
+  // Row r of owned cell o (its place in ownedCells_) as a matrix of this stencil and part holds it: its
+  // values in the order of their global columns and, if asked, the columns.
+  void rowOf(size_t o, int r, Stencil stencil, Part part, std::vector<PetscScalar> *values,
+             std::vector<PetscInt> *columns) const;
+  PetscErrorCode addGlobalRows(Mat M, Part part); // this rank's parts of the global rows, added
+  PetscErrorCode assemble(Mat M); // rowBlock_ written into M by the pattern createMatrix gave it
 
   Mesh &mesh_;
   Physics &phys_;
@@ -124,9 +133,15 @@ private:
   // per owned cell: its Jacobian rows over its stencil; then, with global unknowns, per owned cell the
   // columns of the globals in its rows (nc x ng), per owned cell its columns in the global rows (ng x its
   // global stencil's unknowns),
-  // and this rank's part of the global rows' own columns (ng x ng): the values of the COO pattern
+  // and this rank's part of the global rows' own columns (ng x ng)
   std::vector<double> rowBlock_;
   std::vector<size_t> rowOffset_;
+  std::vector<PetscInt> globalDof_; // the global number of each local unknown
+  // per owned cell, the cells of a one-ring matrix's rows (in global order), and for each cell of its
+  // stencil the place of the ring cell its entries are summed into
+  std::vector<std::vector<PetscInt>> ringCells_;
+  std::vector<std::vector<int>> ringPosition_;
+  mutable std::vector<double> rowSum_; // rowOf's work array
 };
 
 } // namespace holdfast

@@ -1,5 +1,6 @@
 #include "holdfast/Assembler.hpp"
 #include <algorithm>
+#include <functional>
 #include <cmath>
 
 namespace holdfast {
@@ -146,7 +147,18 @@ PetscErrorCode Assembler::setUp() {
   gradientSeeds_ = (int)(1 + maxNeighbours) * nc_ + ng_;
   PetscCall(PetscInfo(NULL, "holdfast: %d derivatives per cell's gradients\n", gradientSeeds_));
 
-  // Jacobian stencil of each owned cell: itself, its neighbours and theirs (sorted).
+  {
+    PetscInt nlocal;
+    ISLocalToGlobalMapping l2g;
+    PetscCall(PetscSectionGetStorageSize(local, &nlocal));
+    PetscCall(DMGetLocalToGlobalMapping(dm, &l2g));
+    globalDof_.resize(nlocal);
+    for (PetscInt i = 0; i < nlocal; ++i) globalDof_[i] = i;
+    PetscCall(ISLocalToGlobalMappingApply(l2g, nlocal, globalDof_.data(), globalDof_.data()));
+  }
+  // Jacobian stencil of each owned cell: itself, its neighbours and theirs, in the order of their global
+  // numbers, so that a row of rowBlock_ is in the matrix's order.
+  const auto byGlobal = [&](PetscInt a, PetscInt b) { return cellGlobal(a) < cellGlobal(b); };
   stencil_.assign(n, {});
   rowOffset_.assign(n + 1, 0);
   for (PetscInt c = 0; c < n; ++c) {
@@ -157,7 +169,7 @@ PetscErrorCode Assembler::setUp() {
         st.push_back(a);
         for (PetscInt b : neighbours_[a]) st.push_back(b);
       }
-      std::sort(st.begin(), st.end());
+      std::sort(st.begin(), st.end(), byGlobal);
       st.erase(std::unique(st.begin(), st.end()), st.end());
     }
     rowOffset_[c + 1] = rowOffset_[c] + stencil_[c].size() * nc_ * nc_;
@@ -406,21 +418,21 @@ PetscErrorCode Assembler::jacobian(const StepContext &ctx, PetscReal shift, cons
   PetscCall(PetscLogEventEnd(kGradientAD, 0, 0, 0, 0));
   // With the followers split off, each matrix is one AD pass over its own columns: the followers' (whose
   // pass also gives the leaders' rows' derivatives by them, to check that they are zero) once a step, the
-  // leaders' at every Newton iterate. The row blocks are laid out in the matrices' COO order.
+  // leaders' at every Newton iterate.
   if (split_ && followers) {
     PetscCall(derivativesOf(Part::Followers, ctx, shift, U, Udot));
     PetscCall(PetscLogEventBegin(kInsert, 0, 0, 0, 0));
     PetscCall(checkFollowersUnread());
-    PetscCall(MatSetValuesCOO(followers, rowBlock_.data(), INSERT_VALUES));
+    PetscCall(assemble(followers));
     PetscCall(PetscLogEventEnd(kInsert, 0, 0, 0, 0));
   }
   if (!J && !P && (split_ || !followers)) return 0;
   PetscCall(derivativesOf(split_ ? Part::Leaders : Part::All, ctx, shift, U, Udot));
   PetscCall(PetscLogEventBegin(kInsert, 0, 0, 0, 0));
-  if (!split_ && followers) PetscCall(MatSetValuesCOO(followers, rowBlock_.data(), INSERT_VALUES));
+  if (!split_ && followers) PetscCall(assemble(followers));
   if (split_) holdFollowerRows();
-  if (J) PetscCall(MatSetValuesCOO(J, rowBlock_.data(), INSERT_VALUES));
-  if (P) PetscCall(MatSetValuesCOO(P, rowBlock_.data(), INSERT_VALUES)); // its pattern sums the rest
+  if (J) PetscCall(assemble(J));
+  if (P) PetscCall(assemble(P)); // its pattern sums the rest
   PetscCall(PetscLogEventEnd(kInsert, 0, 0, 0, 0));
   return 0;
 }
@@ -530,8 +542,7 @@ void Assembler::holdFollowerRows() {
   double *cellGlobal = &rowBlock_[globalCoupling_];
   for (size_t o = 0; o < ownedCells_.size(); ++o) {
     const PetscInt c = ownedCells_[o];
-    const std::vector<PetscInt> &st = stencil_[c];
-    const size_t width = st.size() * nc_, p = std::lower_bound(st.begin(), st.end(), c) - st.begin();
+    const size_t width = stencil_[c].size() * nc_, p = stencilPosition(c, c);
     double *rows = &rowBlock_[rowOffset_[c]];
     for (int r = 0; r < nc_; ++r) {
       if (!follower_[r]) continue;
@@ -613,11 +624,10 @@ PetscErrorCode Assembler::derivativesT(const StepContext &ctx, PetscReal shift, 
   // columns) until the end.
   auto insert = [&](PetscInt c, double sign) -> PetscErrorCode {
     if (ownedIndex_[c] < 0) return 0;
-    const std::vector<PetscInt> &st = stencil_[c];
-    const size_t width = st.size() * nc_;
+    const size_t width = stencil_[c].size() * nc_;
     double *rowsOfC = &rowBlock_[rowOffset_[c]];
     for (size_t s = 0; s < blk.cells.size(); ++s) {
-      const size_t p = std::lower_bound(st.begin(), st.end(), blk.cells[s]) - st.begin();
+      const size_t p = stencilPosition(c, blk.cells[s]);
       for (int r : rows)
         if (nsc == nc_)
           for (int j = 0; j < nc_; ++j) rowsOfC[r * width + p * nc_ + j] += sign * blk.at(r, (int)s, j);
@@ -752,8 +762,7 @@ PetscErrorCode Assembler::derivativesT(const StepContext &ctx, PetscReal shift, 
     const double *u = cellState(U, pinCell_);
     for (int k = 0; k < nc_; ++k) UL[k] = AD(nc_, k, u[k]);
     phys_.pinResidual(mesh_.cells[pinCell_], UL.data(), ctx, Fad.data());
-    const std::vector<PetscInt> &st = stencil_[pinCell_];
-    const size_t width = st.size() * nc_, p = std::lower_bound(st.begin(), st.end(), pinCell_) - st.begin();
+    const size_t width = stencil_[pinCell_].size() * nc_, p = stencilPosition(pinCell_, pinCell_);
     double *row = &rowBlock_[rowOffset_[pinCell_] + ip * width];
     std::fill(row, row + width, 0.0);
     const size_t o = std::lower_bound(ownedCells_.begin(), ownedCells_.end(), pinCell_) - ownedCells_.begin();
@@ -764,83 +773,204 @@ PetscErrorCode Assembler::derivativesT(const StepContext &ctx, PetscReal shift, 
   return 0;
 }
 
-// The pattern is given once in COO form, in the order of rowBlock_ (owned cell, its equation, the
-// stencil's cells, their unknowns), so that each Jacobian is a single MatSetValuesCOO. A one-ring matrix
-// has the same values with the columns outside the ring moved into the ring: COO sums repeated entries.
+namespace {
+// What createMatrix made a matrix for, kept with the matrix.
+struct MatrixPattern {
+  Assembler::Stencil stencil;
+  Assembler::Part part;
+};
+const char *kPatternKey = "holdfast_pattern";
+} // namespace
+
+size_t Assembler::stencilPosition(PetscInt c, PetscInt s) const {
+  const std::vector<PetscInt> &st = stencil_[c];
+  return std::lower_bound(st.begin(), st.end(), s,
+                          [&](PetscInt a, PetscInt b) { return cellGlobal(a) < cellGlobal(b); }) -
+         st.begin();
+}
+
+void Assembler::buildRing() {
+  if (!ringCells_.empty()) return;
+  ringCells_.assign(ownedCells_.size(), {});
+  ringPosition_.assign(ownedCells_.size(), {});
+  for (size_t o = 0; o < ownedCells_.size(); ++o) {
+    const PetscInt c = ownedCells_[o];
+    const std::vector<PetscInt> &nb = neighbours_[c];
+    std::vector<PetscInt> &ring = ringCells_[o];
+    ring.assign(1, c);
+    ring.insert(ring.end(), nb.begin(), nb.end());
+    std::sort(ring.begin(), ring.end(),
+              [&](PetscInt a, PetscInt b) { return cellGlobal(a) < cellGlobal(b); });
+    ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+    // A cell of the second ring reaches c's rows through a neighbour's gradient, and its entries are summed
+    // into that neighbour's (constant and linear fields keep their image to first order).
+    for (PetscInt s : stencil_[c]) {
+      PetscInt into = c;
+      if (s == c || std::find(nb.begin(), nb.end(), s) != nb.end())
+        into = s;
+      else
+        for (PetscInt m : nb)
+          if (std::find(neighbours_[m].begin(), neighbours_[m].end(), s) != neighbours_[m].end()) {
+            into = m;
+            break;
+          }
+      ringPosition_[o].push_back((int)(std::find(ring.begin(), ring.end(), into) - ring.begin()));
+    }
+  }
+}
+
+void Assembler::rowOf(size_t o, int r, Stencil stencil, Part part, std::vector<PetscScalar> *values,
+                      std::vector<PetscInt> *columns) const {
+  const PetscInt c = ownedCells_[o], row = globalDof_[localIndex_[c] + r];
+  const std::vector<PetscInt> &st = stencil_[c];
+  const bool ring = stencil == Stencil::OneRing;
+  const std::vector<PetscInt> &cells = ring ? ringCells_[o] : st;
+  const size_t width = st.size() * nc_;
+  const double *source = &rowBlock_[rowOffset_[c] + r * width];
+  std::vector<double> &sum = rowSum_;
+  sum.assign(cells.size() * nc_, 0.0);
+  for (size_t p = 0; p < st.size(); ++p) {
+    const size_t q = ring ? ringPosition_[o][p] : p;
+    for (int j = 0; j < nc_; ++j) sum[q * nc_ + j] += source[p * nc_ + j];
+  }
+  values->clear();
+  if (columns) columns->clear();
+  const double *globals = &rowBlock_[globalCoupling_ + (o * nc_ + r) * ng_];
+  bool globalsDue = ng_ > 0 && holds(part, r, -1, false);
+  auto addGlobals = [&] {
+    for (int k = 0; k < ng_; ++k) {
+      values->push_back(globals[k]);
+      if (columns) columns->push_back(gIndex_ + k);
+    }
+    globalsDue = false;
+  };
+  for (size_t q = 0; q < cells.size(); ++q) {
+    const PetscInt base = cellGlobal(cells[q]);
+    if (globalsDue && base > gIndex_) addGlobals();
+    for (int j = 0; j < nc_; ++j)
+      if (holds(part, r, j, base + j == row)) {
+        values->push_back(sum[q * nc_ + j]);
+        if (columns) columns->push_back(base + j);
+      }
+  }
+  if (globalsDue) addGlobals();
+}
+
+PetscErrorCode Assembler::addGlobalRows(Mat M, Part part) {
+  if (!ng_) return 0;
+  // Each rank adds its cells' parts and its part of the globals' own block.
+  std::vector<PetscInt> held;
+  const double *globalRow = &rowBlock_[globalCoupling_ + ownedCells_.size() * nc_ * ng_],
+               *globalGlobal = globalRow + globalStencilOffset_.back();
+  for (size_t o = 0; o < ownedCells_.size(); ++o) {
+    const std::vector<PetscInt> &st = globalStencil_[o];
+    const PetscInt width = (PetscInt)(st.size() * nc_);
+    held.resize(width);
+    for (PetscInt e = 0; e < width; ++e)
+      held[e] = holds(part, -1, (int)(e % nc_), false) ? globalDof_[localIndex_[st[e / nc_]] + e % nc_] : -1;
+    for (int g = 0; g < ng_; ++g) {
+      const PetscInt grow = gIndex_ + g;
+      PetscCall(MatSetValues(M, 1, &grow, width, held.data(),
+                             globalRow + globalStencilOffset_[o] + (size_t)g * width, ADD_VALUES));
+    }
+  }
+  for (int g = 0; g < ng_; ++g)
+    for (int l = 0; l < ng_; ++l) {
+      const PetscInt grow = gIndex_ + g, gcol = gIndex_ + l;
+      if (holds(part, -1, -1, g == l))
+        PetscCall(MatSetValues(M, 1, &grow, 1, &gcol, &globalGlobal[g * ng_ + l], ADD_VALUES));
+    }
+  return 0;
+}
+
+PetscErrorCode Assembler::assemble(Mat M) {
+  PetscContainer box = nullptr;
+  MatrixPattern *pattern;
+  PetscCall(PetscObjectQuery((PetscObject)M, kPatternKey, (PetscObject *)&box));
+  PetscCheck(box, PetscObjectComm((PetscObject)M), PETSC_ERR_ARG_WRONG,
+             "The Jacobian's matrices are made by Assembler::createMatrix");
+  PetscCall(PetscContainerGetPointer(box, (void **)&pattern));
+  // A cell's row in rowBlock_ is the matrix's row where the matrix holds every entry of the exact stencil.
+  const bool whole = pattern->stencil == Stencil::Exact && pattern->part == Part::All && ng_ == 0;
+  if (ng_) PetscCall(MatZeroEntries(M)); // the global rows are sums over the ranks
+  std::vector<PetscScalar> values;
+  for (size_t o = 0; o < ownedCells_.size(); ++o) {
+    const PetscInt c = ownedCells_[o];
+    for (int r = 0; r < nc_; ++r) {
+      const PetscInt row = globalDof_[localIndex_[c] + r];
+      const double *v = &rowBlock_[rowOffset_[c] + r * stencil_[c].size() * nc_];
+      if (!whole) {
+        rowOf(o, r, pattern->stencil, pattern->part, &values, nullptr);
+        v = values.data();
+      }
+      if (whole || !values.empty()) PetscCall(MatSetValuesRow(M, row, v));
+    }
+  }
+  if (ng_) { // the rows written whole count as inserted: the sums come after a flush
+    PetscCall(MatAssemblyBegin(M, MAT_FLUSH_ASSEMBLY));
+    PetscCall(MatAssemblyEnd(M, MAT_FLUSH_ASSEMBLY));
+    PetscCall(addGlobalRows(M, pattern->part));
+  }
+  PetscCall(MatAssemblyBegin(M, MAT_FINAL_ASSEMBLY));
+  PetscCall(MatAssemblyEnd(M, MAT_FINAL_ASSEMBLY));
+  return 0;
+}
+
+// The pattern is that of the row blocks (owned cell, its equation, the stencil's cells, their unknowns): a
+// preallocator takes it from the rows each Jacobian is written as, so that the matrix holds no more than
+// its values, and each Jacobian writes its rows whole (MatSetValuesRow). A one-ring matrix has the same
+// values with the columns outside the ring moved into the ring, where they add up.
 PetscErrorCode Assembler::createMatrix(Mat *J, Stencil stencil, Part part) {
   DM dm = mesh_.dm;
+  MPI_Comm comm = PetscObjectComm((PetscObject)dm);
   PetscCall(DMSetMatrixPreallocateSkip(dm, PETSC_TRUE));
   PetscCall(DMCreateMatrix(dm, J));
   PetscCall(DMSetMatrixPreallocateSkip(dm, PETSC_FALSE));
+  PetscBool aij;
+  PetscCall(PetscObjectTypeCompareAny((PetscObject)*J, &aij, MATSEQAIJ, MATMPIAIJ, ""));
+  MatType type;
+  PetscCall(MatGetType(*J, &type));
+  PetscCheck(aij, comm, PETSC_ERR_SUP, "The Jacobian is assembled as AIJ (-dm_mat_type aij), not %s", type);
   ISLocalToGlobalMapping l2g;
   PetscCall(DMGetLocalToGlobalMapping(dm, &l2g));
   PetscCall(MatSetLocalToGlobalMapping(*J, l2g, l2g));
-  std::vector<PetscInt> I, Jc;
-  std::vector<char> held; // per entry: does this part hold it (COO ignores negative indices)
-  I.reserve(rowBlock_.size());
-  Jc.reserve(rowBlock_.size());
-  held.reserve(rowBlock_.size());
-  // A one-ring column: the cell itself, or its face neighbour; a cell of the second ring reaches c's rows
-  // through a neighbour's gradient, and its entries are summed into that neighbour's (constant and
-  // linear fields keep their image to first order).
-  auto ringColumn = [&](PetscInt c, PetscInt s) {
-    const std::vector<PetscInt> &nb = neighbours_[c];
-    if (stencil == Stencil::Exact || s == c || std::find(nb.begin(), nb.end(), s) != nb.end()) return s;
-    for (PetscInt m : nb)
-      if (std::find(neighbours_[m].begin(), neighbours_[m].end(), s) != neighbours_[m].end()) return m;
-    return c;
-  };
-  for (PetscInt c : ownedCells_)
-    for (int r = 0; r < nc_; ++r)
-      for (PetscInt s : stencil_[c])
-        for (int j = 0; j < nc_; ++j) {
-          const PetscInt col = ringColumn(c, s);
-          I.push_back(localIndex_[c] + r);
-          Jc.push_back(localIndex_[col] + j);
-          held.push_back(holds(part, r, j, col == c && j == r));
-        }
-  // The global unknowns are no local dofs but on the first rank: their entries are given in global
-  // numbering, the cells' translated to it.
-  PetscCall(ISLocalToGlobalMappingApply(l2g, (PetscInt)I.size(), I.data(), I.data()));
-  PetscCall(ISLocalToGlobalMappingApply(l2g, (PetscInt)Jc.size(), Jc.data(), Jc.data()));
-  std::vector<PetscInt> cellDofs(nc_);
-  for (PetscInt c : ownedCells_) { // the globals' columns in the cell's rows
-    for (int r = 0; r < nc_; ++r) cellDofs[r] = localIndex_[c] + r;
-    PetscCall(ISLocalToGlobalMappingApply(l2g, nc_, cellDofs.data(), cellDofs.data()));
-    for (int r = 0; r < nc_; ++r)
-      for (int k = 0; k < ng_; ++k) {
-        I.push_back(cellDofs[r]);
-        Jc.push_back(gIndex_ + k);
-        held.push_back(holds(part, r, -1, false));
-      }
-  }
-  for (size_t o = 0; o < ownedCells_.size(); ++o) { // the columns of the cell's part of the global rows
-    const std::vector<PetscInt> &st = globalStencil_[o];
-    std::vector<PetscInt> dofs(st.size() * nc_);
-    for (size_t s = 0; s < st.size(); ++s)
-      for (int j = 0; j < nc_; ++j) dofs[s * nc_ + j] = localIndex_[st[s]] + j;
-    PetscCall(ISLocalToGlobalMappingApply(l2g, (PetscInt)dofs.size(), dofs.data(), dofs.data()));
-    for (int g = 0; g < ng_; ++g)
-      for (size_t e = 0; e < dofs.size(); ++e) {
-        I.push_back(gIndex_ + g);
-        Jc.push_back(dofs[e]);
-        held.push_back(holds(part, -1, (int)(e % nc_), false));
-      }
-  }
-  for (int g = 0; g < ng_; ++g) // each rank's part of the globals' own block; COO adds the parts
-    for (int l = 0; l < ng_; ++l) {
-      I.push_back(gIndex_ + g);
-      Jc.push_back(gIndex_ + l);
-      held.push_back(holds(part, -1, -1, g == l));
+  if (stencil == Stencil::OneRing) buildRing();
+  Mat pre;
+  PetscInt m, n;
+  PetscCall(MatGetLocalSize(*J, &m, &n));
+  PetscCall(MatCreate(comm, &pre));
+  PetscCall(MatSetType(pre, MATPREALLOCATOR));
+  PetscCall(MatSetSizes(pre, m, n, PETSC_DETERMINE, PETSC_DETERMINE));
+  PetscCall(MatSetUp(pre));
+  std::vector<PetscScalar> values;
+  std::vector<PetscInt> columns;
+  for (size_t o = 0; o < ownedCells_.size(); ++o)
+    for (int r = 0; r < nc_; ++r) {
+      const PetscInt row = globalDof_[localIndex_[ownedCells_[o]] + r];
+      rowOf(o, r, stencil, part, &values, &columns);
+      PetscCheck(
+          std::adjacent_find(columns.begin(), columns.end(), std::greater_equal<PetscInt>()) == columns.end(),
+          PETSC_COMM_SELF, PETSC_ERR_PLIB, "Jacobian row %" PetscInt_FMT " is not in ascending order", row);
+      PetscCall(
+          MatSetValues(pre, 1, &row, (PetscInt)columns.size(), columns.data(), values.data(), ADD_VALUES));
     }
-  PetscCheck(I.size() == rowBlock_.size(), PETSC_COMM_SELF, PETSC_ERR_PLIB,
-             "COO pattern and row blocks differ");
-  for (size_t e = 0; e < I.size(); ++e)
-    if (!held[e]) I[e] = -1;
-  PetscCall(MatSetPreallocationCOO(*J, (PetscCount)I.size(), I.data(), Jc.data()));
+  PetscCall(addGlobalRows(pre, part));
+  PetscCall(MatAssemblyBegin(pre, MAT_FINAL_ASSEMBLY));
+  PetscCall(MatAssemblyEnd(pre, MAT_FINAL_ASSEMBLY));
   // Assembled with explicit zeros, so that the pattern is there before the first Jacobian (coloring).
-  std::vector<PetscScalar> zeros(I.size(), 0.0);
-  PetscCall(MatSetValuesCOO(*J, zeros.data(), INSERT_VALUES));
+  PetscCall(MatPreallocatorPreallocate(pre, PETSC_TRUE, *J));
+  PetscCall(MatDestroy(&pre));
+  // Only the global rows, on the first rank, take other ranks' entries.
+  if (!ng_) PetscCall(MatSetOption(*J, MAT_NO_OFF_PROC_ENTRIES, PETSC_TRUE));
+  MatrixPattern *pattern;
+  PetscContainer box;
+  PetscCall(PetscNew(&pattern));
+  *pattern = {stencil, part};
+  PetscCall(PetscContainerCreate(comm, &box));
+  PetscCall(PetscContainerSetPointer(box, pattern));
+  PetscCall(PetscContainerSetUserDestroy(box, PetscContainerUserDestroyDefault));
+  PetscCall(PetscObjectCompose((PetscObject)*J, kPatternKey, (PetscObject)box));
+  PetscCall(PetscContainerDestroy(&box));
   return 0;
 }
 
