@@ -127,8 +127,15 @@ private:
   std::vector<double> minv_;                      // per cell and quantity: inverse LSQ matrix (dim x dim)
   std::vector<double> gradientSums_;              // per cell: sum_f w d delta, before the inverse
   std::vector<double> Q_;                         // per cell: nq*dim gradients
-  std::vector<double> dQ_; // per cell: (nq*dim) x ((1 + nneigh) * nc + ng), the globals' columns last
-  std::vector<size_t> dQOffset_;
+  // The gradients' nonzero derivatives: by unknown comp of the cell (slot 0) or of its neighbour slot (1, 2,
+  // ... in neighbours_' order), or by global comp (slot -1). A gradient entry reads a field or two of a few
+  // cells, so a dense row over the cells' unknowns would be mostly zeros.
+  struct GradientDerivative {
+    int slot, comp;
+    double value;
+  };
+  std::vector<GradientDerivative> dQ_;
+  std::vector<size_t> dQRow_; // per cell and gradient entry (q * dim + k), where its derivatives start in dQ_
   std::vector<std::vector<PetscInt>> stencil_; // per owned cell: the cells its equations depend on, sorted
   // per owned cell: its Jacobian rows over its stencil; then, with global unknowns, per owned cell the
   // columns of the globals in its rows (nc x ng), per owned cell its columns in the global rows (ng x its

@@ -107,7 +107,6 @@ PetscErrorCode Assembler::setUp() {
     for (int k = 0; k < fi.components && !fi.global(); ++k) follower_[fi.offset + k] = fi.follower;
   neighbours_.assign(n, {});
   minv_.assign((size_t)n * nq_ * dim_ * dim_, 0.0);
-  dQOffset_.assign(n + 1, 0);
   for (PetscInt c = 0; c < n; ++c) {
     if (mesh_.level[c] <= 1) {
       std::vector<double> M((size_t)nq_ * dim_ * dim_, 0.0);
@@ -124,12 +123,9 @@ PetscErrorCode Assembler::setUp() {
       for (int q = 0; q < nq_; ++q)
         invertSymmetric(dim_, &M[q * dim_ * dim_], &minv_[((size_t)c * nq_ + q) * dim_ * dim_]);
     }
-    dQOffset_[c + 1] =
-        dQOffset_[c] +
-        (mesh_.level[c] <= 1 ? (size_t)nq_ * dim_ * ((1 + neighbours_[c].size()) * nc_ + ng_) : 0);
   }
   Q_.assign((size_t)n * nq_ * dim_, 0.0);
-  dQ_.assign(dQOffset_[n], 0.0);
+  dQRow_.assign((size_t)n * nq_ * dim_ + 1, 0);
   // The AD seeds of a face (both cells' unknowns and gradients) and of a cell's gradients (itself and
   // its neighbours) choose the derivative type, the same on every rank.
   unsigned long localMax = 0, maxNeighbours;
@@ -299,8 +295,12 @@ template <class AD> void Assembler::gradientDerivatives(const PetscScalar *U, co
   const PetscInt n = mesh_.numCells;
   const int qd = nq_ * dim_;
   std::vector<AD> UP(nc_), UN(nc_), GA(ng_), delta(nq_), acc(qd);
+  dQ_.clear(); // its capacity stays: no allocation per Jacobian
   for (PetscInt c = 0; c < n; ++c) {
-    if (mesh_.level[c] > 1) continue;
+    if (mesh_.level[c] > 1) {
+      std::fill(&dQRow_[(size_t)c * qd + 1], &dQRow_[(size_t)(c + 1) * qd + 1], dQ_.size());
+      continue;
+    }
     // seeds: the cell's unknowns, its neighbours', the globals
     const int g0 = (int)(1 + neighbours_[c].size()) * nc_, nvar = g0 + ng_;
     const double *u = cellState(U, c);
@@ -327,14 +327,19 @@ template <class AD> void Assembler::gradientDerivatives(const PetscScalar *U, co
         for (int k = 0; k < dim_; ++k) acc[q * dim_ + k] += w * f.d[k] * delta[q];
       }
     }
-    double *dq = &dQ_[dQOffset_[c]];
     for (int q = 0; q < nq_; ++q) {
       const double *Mi = &minv_[((size_t)c * nq_ + q) * dim_ * dim_];
       for (int a = 0; a < dim_; ++a) {
         AD s(nvar, 0.0);
         for (int b = 0; b < dim_; ++b) s += Mi[a * dim_ + b] * acc[q * dim_ + b];
         Q_[(size_t)c * qd + q * dim_ + a] = s.val();
-        for (int v = 0; v < nvar; ++v) dq[(size_t)(q * dim_ + a) * nvar + v] = s.dx(v);
+        const double *dx = &s.fastAccessDx(0);
+        for (int slot = 0, v = 0; v < g0; ++slot)
+          for (int k = 0; k < nc_; ++k, ++v)
+            if (dx[v] != 0.0) dQ_.push_back({slot, k, dx[v]});
+        for (int k = 0; k < ng_; ++k)
+          if (dx[g0 + k] != 0.0) dQ_.push_back({-1, k, dx[g0 + k]});
+        dQRow_[(size_t)c * qd + q * dim_ + a + 1] = dQ_.size();
       }
     }
   }
@@ -453,17 +458,10 @@ PetscErrorCode Assembler::seedsOf(Part part, Seeds *seeds) const {
   const int qd = nq_ * dim_;
   std::vector<int> reads(qd, part == Part::All); // does gradient entry m depend on a seeded column
   if (part != Part::All) {
-    for (PetscInt c = 0; c < mesh_.numCells; ++c) {
-      if (mesh_.level[c] > 1) continue;
-      const size_t ns = 1 + neighbours_[c].size(), nvar = ns * nc_ + ng_;
-      const double *dq = &dQ_[dQOffset_[c]];
-      for (int m = 0; m < qd; ++m) {
-        const double *row = &dq[m * nvar];
-        for (size_t s = 0; s < ns && !reads[m]; ++s)
-          for (int k : sd.components) reads[m] |= row[s * nc_ + k] != 0.0;
-        for (int k = 0; k < ng_ && sd.globals && !reads[m]; ++k) reads[m] |= row[ns * nc_ + k] != 0.0;
-      }
-    }
+    for (PetscInt c = 0; c < mesh_.numCells; ++c)
+      for (int m = 0; m < qd; ++m)
+        for (size_t i = dQRow_[(size_t)c * qd + m]; i < dQRow_[(size_t)c * qd + m + 1] && !reads[m]; ++i)
+          reads[m] = dQ_[i].slot >= 0 ? sd.position[dQ_[i].comp] >= 0 : sd.globals;
     PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, reads.data(), qd, MPI_INT, MPI_LOR,
                                PetscObjectComm((PetscObject)mesh_.dm)));
   }
@@ -601,23 +599,21 @@ PetscErrorCode Assembler::derivativesT(const StepContext &ctx, PetscReal shift, 
   // entries: the gradient entries seeded, at seed0, seed0 + 1, ...
   auto chainGradients = [&](PetscInt c, int seed0, const std::vector<int> &entries) {
     const size_t ns = 1 + neighbours_[c].size();
-    const int nvar = (int)ns * nc_ + ng_;
-    const double *dq = &dQ_[dQOffset_[c]];
     pos.resize(ns);
     pos[0] = blk.position(c);
     for (size_t s = 1; s < ns; ++s) pos[s] = blk.position(neighbours_[c][s - 1]);
     for (int r : rows)
       for (size_t e = 0; e < entries.size(); ++e) {
-        const int m = entries[e];
         const double a = Fad[r].dx(seed0 + (int)e);
         if (a == 0.0) continue;
-        const double *row = &dq[(size_t)m * nvar];
-        for (size_t s = 0; s < ns; ++s)
-          if (nsc == nc_) // every column: a loop the compiler unrolls
-            for (int j = 0; j < nc_; ++j) blk.at(r, pos[s], j) += a * row[s * nc_ + j];
-          else
-            for (int j : comps) blk.at(r, pos[s], j) += a * row[s * nc_ + j];
-        for (int k = 0; k < ng_ && seeds.globals; ++k) blk.global(r, k) += a * row[ns * nc_ + k];
+        const size_t m = (size_t)c * qd + entries[e];
+        for (size_t i = dQRow_[m]; i < dQRow_[m + 1]; ++i) {
+          const GradientDerivative &d = dQ_[i];
+          if (d.slot < 0) {
+            if (seeds.globals) blk.global(r, d.comp) += a * d.value;
+          } else if (seeds.position[d.comp] >= 0)
+            blk.at(r, pos[d.slot], d.comp) += a * d.value;
+        }
       }
   };
   // Adds sign * block to the rows of owned cell c, kept densely over c's stencil (and the globals'
@@ -694,20 +690,21 @@ PetscErrorCode Assembler::derivativesT(const StepContext &ctx, PetscReal shift, 
         // flux reads (chained to the cell's neighbours and the globals), the globals.
         for (auto &r : RG) r = 0.0;
         phys_.boundaryGlobalResidual(f, mesh_.cells[L], UL.data(), QL.data(), GA.data(), ctx, RG.data());
-        const size_t o = ownedOrder_[L], ns = 1 + neighbours_[L].size();
-        const int nvc = (int)ns * nc_ + ng_;
-        const double *dq = &dQ_[dQOffset_[L]];
+        const size_t o = ownedOrder_[L];
         for (int g = 0; g < ng_; ++g) {
           for (int i = 0; i < nsc; ++i) globalRowAt(o, g, L, comps[i]) += RG[g].dx(i);
           for (int l = 0; l < ng_ && seeds.globals; ++l) globalGlobal[g * ng_ + l] += RG[g].dx(g0 + l);
           for (int e = 0; e < nq; ++e) {
             const double a = RG[g].dx(nsc + e);
             if (a == 0.0) continue;
-            const double *row = &dq[(size_t)seeds.flux[e] * nvc];
-            for (size_t s = 0; s < ns; ++s)
-              for (int j = 0; j < nc_; ++j)
-                globalRowAt(o, g, s ? neighbours_[L][s - 1] : L, j) += a * row[s * nc_ + j];
-            for (int k = 0; k < ng_ && seeds.globals; ++k) globalGlobal[g * ng_ + k] += a * row[ns * nc_ + k];
+            const size_t m = (size_t)L * qd + seeds.flux[e];
+            for (size_t i = dQRow_[m]; i < dQRow_[m + 1]; ++i) {
+              const GradientDerivative &d = dQ_[i];
+              if (d.slot >= 0)
+                globalRowAt(o, g, d.slot ? neighbours_[L][d.slot - 1] : L, d.comp) += a * d.value;
+              else if (seeds.globals)
+                globalGlobal[g * ng_ + d.comp] += a * d.value;
+            }
           }
         }
       }
