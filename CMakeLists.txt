@@ -7,6 +7,17 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# The AD Jacobian's fixed-length derivative loops vectorise to the machine's widest registers: on this
+# machine's AVX-512 a Jacobian costs 40-45 % less time than with the x86-64 baseline (docs/speed.md). The
+# binary then runs only on processors with the build machine's instruction set: turn it off to build for
+# another one. Multiplies and adds are not fused (the width is the gain, not FMA), so the results are the
+# baseline's to the bit, as PETSc's own code computes them.
+option(HOLDFAST_NATIVE "Compile for the instruction set of the build machine (-march=native)" ON)
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native HOLDFAST_HAS_MARCH_NATIVE)
+if(HOLDFAST_NATIVE AND HOLDFAST_HAS_MARCH_NATIVE)
+  add_compile_options(-march=native -ffp-contract=off)
+endif()
 
 find_package(MPI REQUIRED COMPONENTS C CXX)
 find_package(PkgConfig REQUIRED)

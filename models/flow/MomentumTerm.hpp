@@ -41,7 +41,7 @@ public:
         F[iv_ + i] = mdot * (outflow ? UL[iv_ + i] : UR[iv_ + i]);
         traction[i] = (UR[iv_ + i] - UL[iv_ + i]) / face.normalDistance + transposed;
       }
-      addViscous(face, scale.diffusion * f.area, muF, traction, F);
+      addViscous(face, scale.diffusion * f.area, muF, traction, dim, F);
       return;
     }
     const double lam = f.lambda, *d = f.d, dist = f.dist;
@@ -64,7 +64,7 @@ public:
       F[vi] = mdot * ui;
       traction[i] = normalGrad + transposed;
     }
-    addViscous(face, scale.diffusion * f.area, muF, traction, F);
+    addViscous(face, scale.diffusion * f.area, muF, traction, dim, F);
   }
 
   template <class S> void cellResidualT(const FlowCell<S> &cell, S *) const {
@@ -79,19 +79,21 @@ public:
   }
 
 private:
-  // F -= area mu_F traction, with the stress model's linearisation where it has one of its own
+  // F -= area mu_F traction, with the stress model's linearisation where it has one of its own; dim: the
+  // traction's components, as the caller filled them
   template <class S>
-  void addViscous(const FlowFace<S> &face, double area, const S &muF, const S *traction, S *F) const {
+  void addViscous(const FlowFace<S> &face, double area, const S &muF, const S *traction, int dim,
+                  S *F) const {
     if constexpr (!std::is_same_v<S, double>) {
-      double t[3], w[3];
-      for (int i = 0; i < dim_; ++i) t[i] = value(traction[i]);
+      double t[3] = {0, 0, 0}, w[3]; // a 2D traction has no third component
+      for (int i = 0; i < dim; ++i) t[i] = value(traction[i]);
       if (stress_->linearisedTraction(face.f, face.ctx, t, w)) {
         const double mu = value(muF);
-        for (int i = 0; i < dim_; ++i) F[iv_ + i] -= area * (mu * traction[i] + (muF - mu) * w[i]);
+        for (int i = 0; i < dim; ++i) F[iv_ + i] -= area * (mu * traction[i] + (muF - mu) * w[i]);
         return;
       }
     }
-    for (int i = 0; i < dim_; ++i) F[iv_ + i] -= area * muF * traction[i];
+    for (int i = 0; i < dim; ++i) F[iv_ + i] -= area * muF * traction[i];
   }
 
   ConvectionScheme convection_;

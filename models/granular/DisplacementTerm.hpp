@@ -6,6 +6,7 @@
 #include "models/flow/FlowTerm.hpp"
 #include "models/granular/MaterialTransport.hpp"
 #include "models/granular/SoilCarrier.hpp"
+#include <algorithm>
 #include <memory>
 #include <petscsys.h>
 
@@ -45,7 +46,8 @@ public:
   template <class S> void cellResidualT(const FlowCell<S> &cell, S *R) const {
     S vS[3], divVS;
     carrier_.cellVelocity(cell, vS, &divVS);
-    transport_.cellResidual(cell.c.volume, &cell.U[iu_], &cell.Udot[iu_], vS, divVS, dim_, &R[iu_]);
+    const int n = std::min(dim_, 3); // what vS holds: GCC's vectorised loop cannot tell otherwise
+    transport_.cellResidual(cell.c.volume, &cell.U[iu_], &cell.Udot[iu_], vS, divVS, n, &R[iu_]);
   }
 
 private:
