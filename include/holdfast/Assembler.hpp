@@ -92,6 +92,7 @@ private:
   // G_ from a local state and the rates from a global vector's array (null: zero), on every rank
   PetscErrorCode loadGlobals(const PetscScalar *U, const PetscScalar *Udot);
   PetscInt cellGlobal(PetscInt c) const { return globalDof_[localIndex_[c]]; } // its first unknown's
+  bool globalOrder(PetscInt a, PetscInt b) const { return cellGlobal(a) < cellGlobal(b); } // of cells
   size_t stencilPosition(PetscInt c, PetscInt s) const; // of cell s in owned cell c's stencil
   void buildRing();                                     // ringCells_, ringPosition_
   // Row r of owned cell o (its place in ownedCells_) as a matrix of this stencil and part holds it: its

@@ -1,7 +1,7 @@
 #include "holdfast/Assembler.hpp"
 #include <algorithm>
-#include <functional>
 #include <cmath>
+#include <functional>
 
 namespace holdfast {
 
@@ -154,7 +154,7 @@ PetscErrorCode Assembler::setUp() {
   }
   // Jacobian stencil of each owned cell: itself, its neighbours and theirs, in the order of their global
   // numbers, so that a row of rowBlock_ is in the matrix's order.
-  const auto byGlobal = [&](PetscInt a, PetscInt b) { return cellGlobal(a) < cellGlobal(b); };
+  const auto byGlobal = [this](PetscInt a, PetscInt b) { return globalOrder(a, b); };
   stencil_.assign(n, {});
   rowOffset_.assign(n + 1, 0);
   for (PetscInt c = 0; c < n; ++c) {
@@ -782,7 +782,7 @@ const char *kPatternKey = "holdfast_pattern";
 size_t Assembler::stencilPosition(PetscInt c, PetscInt s) const {
   const std::vector<PetscInt> &st = stencil_[c];
   return std::lower_bound(st.begin(), st.end(), s,
-                          [&](PetscInt a, PetscInt b) { return cellGlobal(a) < cellGlobal(b); }) -
+                          [this](PetscInt a, PetscInt b) { return globalOrder(a, b); }) -
          st.begin();
 }
 
@@ -796,8 +796,7 @@ void Assembler::buildRing() {
     std::vector<PetscInt> &ring = ringCells_[o];
     ring.assign(1, c);
     ring.insert(ring.end(), nb.begin(), nb.end());
-    std::sort(ring.begin(), ring.end(),
-              [&](PetscInt a, PetscInt b) { return cellGlobal(a) < cellGlobal(b); });
+    std::sort(ring.begin(), ring.end(), [this](PetscInt a, PetscInt b) { return globalOrder(a, b); });
     ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
     // A cell of the second ring reaches c's rows through a neighbour's gradient, and its entries are summed
     // into that neighbour's (constant and linear fields keep their image to first order).
