@@ -137,7 +137,8 @@ private:
   };
   std::vector<GradientDerivative> dQ_;
   std::vector<size_t> dQRow_; // per cell and gradient entry (q * dim + k), where its derivatives start in dQ_
-  std::vector<std::vector<PetscInt>> stencil_; // per owned cell: the cells its equations depend on, sorted
+  std::vector<std::vector<PetscInt>>
+      stencil_; // per owned cell: the cells its equations read, in global order
   // per owned cell: its Jacobian rows over its stencil; then, with global unknowns, per owned cell the
   // columns of the globals in its rows (nc x ng), per owned cell its columns in the global rows (ng x its
   // global stencil's unknowns),

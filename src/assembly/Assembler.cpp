@@ -1,7 +1,6 @@
 #include "holdfast/Assembler.hpp"
 #include <algorithm>
 #include <cmath>
-#include <functional>
 
 namespace holdfast {
 
@@ -944,9 +943,6 @@ PetscErrorCode Assembler::createMatrix(Mat *J, Stencil stencil, Part part) {
     for (int r = 0; r < nc_; ++r) {
       const PetscInt row = globalDof_[localIndex_[ownedCells_[o]] + r];
       rowOf(o, r, stencil, part, &values, &columns);
-      PetscCheck(
-          std::adjacent_find(columns.begin(), columns.end(), std::greater_equal<PetscInt>()) == columns.end(),
-          PETSC_COMM_SELF, PETSC_ERR_PLIB, "Jacobian row %" PetscInt_FMT " is not in ascending order", row);
       PetscCall(
           MatSetValues(pre, 1, &row, (PetscInt)columns.size(), columns.data(), values.data(), ADD_VALUES));
     }
@@ -956,6 +952,19 @@ PetscErrorCode Assembler::createMatrix(Mat *J, Stencil stencil, Part part) {
   // Assembled with explicit zeros, so that the pattern is there before the first Jacobian (coloring).
   PetscCall(MatPreallocatorPreallocate(pre, PETSC_TRUE, *J));
   PetscCall(MatDestroy(&pre));
+  // MatSetValuesRow trusts the values to be the matrix's row in its order: each cell row is checked once.
+  for (size_t o = 0; o < ownedCells_.size(); ++o)
+    for (int r = 0; r < nc_; ++r) {
+      const PetscInt row = globalDof_[localIndex_[ownedCells_[o]] + r];
+      PetscInt ncols;
+      const PetscInt *cols;
+      rowOf(o, r, stencil, part, &values, &columns);
+      PetscCall(MatGetRow(*J, row, &ncols, &cols, NULL));
+      const bool same = (size_t)ncols == columns.size() && std::equal(columns.begin(), columns.end(), cols);
+      PetscCall(MatRestoreRow(*J, row, &ncols, &cols, NULL));
+      PetscCheck(same, PETSC_COMM_SELF, PETSC_ERR_PLIB,
+                 "Jacobian row %" PetscInt_FMT " is not the row the assembler writes", row);
+    }
   // Only the global rows, on the first rank, take other ranks' entries.
   if (!ng_) PetscCall(MatSetOption(*J, MAT_NO_OFF_PROC_ENTRIES, PETSC_TRUE));
   MatrixPattern *pattern;
