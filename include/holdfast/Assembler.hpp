@@ -6,6 +6,7 @@
 // its neighbours' unknowns, each face flux with respect to its two cells' unknowns and gradients,
 // and the chain rule joins them. The result is the exact derivative of the residual (two face rings
 // wide), assembled into an AIJ matrix preallocated for exactly that stencil.
+#include "holdfast/CompactBlock.hpp"
 #include "holdfast/Mesh.hpp"
 #include "holdfast/Physics.hpp"
 #include <petscmat.h>
@@ -35,6 +36,9 @@ public:
   // no leader's equation, so the leaders' matrix misses nothing Newton needs while the followers are held.
   enum class Part { All, Leaders, Followers };
   PetscErrorCode createMatrix(Mat *J, Stencil stencil = Stencil::Exact, Part part = Part::All);
+  // The compact block of one component (CompactBlock), which each jacobian() then fills too. M is the
+  // caller's, and must outlive the Jacobians.
+  PetscErrorCode createCompactBlock(int component, Mat *M);
   // The followers solved apart from the leaders: jacobian() then fills the Leaders and Followers parts, and
   // with the followers' matrix checks that no leader's equation reads a follower.
   void splitFollowers(bool split) { split_ = split; }
@@ -151,6 +155,8 @@ private:
   std::vector<std::vector<PetscInt>> ringCells_;
   std::vector<std::vector<int>> ringPosition_;
   mutable std::vector<double> rowSum_; // rowOf's work array
+  CompactBlock compact_;
+  Mat compactMatrix_ = nullptr;
 };
 
 } // namespace holdfast

@@ -41,6 +41,9 @@ struct Layout {
   int dim = 2;
   int components = 0; // dofs per cell
   int globals = 0;    // global dofs, held once (by the first rank) and seen by every cell's kernels
+  // The momentum's viscosity is a yield stress over the strain rate (a granular soil, a Bingham fluid): it
+  // varies by orders of magnitude between neighbours, which the solver defaults take into account.
+  bool viscoplastic = false;
   std::vector<FieldInfo> fields;
 
   // Appends a field; returns its offset. Velocity, fraction and displacement fields are differential,

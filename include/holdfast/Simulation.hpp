@@ -71,6 +71,7 @@ private:
   PetscErrorCode setUpSection();
   PetscErrorCode setUpSolver();
   PetscErrorCode createMatrices();
+  PetscErrorCode attachCompactSchur(SNES snes); // AttachCompactSchurPreconditioner, for the pressure
   PetscErrorCode chooseFollowers(bool monolithic);
   PetscErrorCode setUpFollowerSolve();
   PetscErrorCode solveFollowers(TS ts, double time, Vec X);
@@ -102,7 +103,8 @@ private:
   TS ts_ = nullptr;
   Vec U_ = nullptr;
   Mat J_ = nullptr;
-  Mat P_ = nullptr; // -holdfast_pc_stencil one-ring: the preconditioning matrix (null: J_)
+  Mat P_ = nullptr;            // -holdfast_pc_stencil one-ring: the preconditioning matrix (null: J_)
+  Mat compactSchur_ = nullptr; // the pressure's compact block (-pc_fieldsplit_schur_precondition user)
   // -holdfast_followers after: J_ and P_ are the leaders' (Assembler::Part::Leaders); the followers' entries,
   // their matrix on their own entries, and its linear solve (-followers_ksp_*).
   bool followersAfter_ = false;

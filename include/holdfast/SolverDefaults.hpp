@@ -3,7 +3,9 @@
 #include <petscsys.h>
 
 namespace holdfast {
-// The default solver (what cases/solvers/schur-selfp.opts spells out), entered into the options
-// database only where the user gave no choice of their own, so every part stays overridable.
-PetscErrorCode SetSolverDefaults(const Layout &layout);
+// The default solver (what cases/solvers/schur-compact.opts and schur-selfp.opts spell out), entered into
+// the options database only where the user gave no choice of their own, so every part stays overridable.
+// stepOperator: the Rhie-Chow coefficients are those of the step's own momentum diagonal (not of a fixed
+// operator step, as under IDA), which the compact Schur preconditioner needs.
+PetscErrorCode SetSolverDefaults(const Layout &layout, bool stepOperator = true);
 } // namespace holdfast

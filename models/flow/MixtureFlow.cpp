@@ -250,9 +250,10 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
   // The stress model, then momentum and its sources.
   if (mms)
     m->stress_ = std::make_unique<ManufacturedStress>(&m->mms_);
-  else if (granular)
+  else if (granular) {
     PetscCall(DruckerPragerStress::create(comm, m->layout_, &m->mix_, &m->stress_));
-  else
+    m->layout_.viscoplastic = true;
+  } else
     m->stress_ = std::make_unique<NewtonianMixtureStress>(&m->mix_);
   m->stress_->faceRule = (FaceViscosityKind)faceViscosity;
   PetscCall(MomentumTerm::create(comm, m->layout_, &m->mix_, &m->porous_, m->stress_.get(), &term));

@@ -1,4 +1,5 @@
 #include "holdfast/Simulation.hpp"
+#include "holdfast/CompactSchurPreconditioner.hpp"
 #include "holdfast/DivergenceTest.hpp"
 #include "holdfast/Output.hpp"
 #include "holdfast/StabilisedLeastSquaresCommutator.hpp"
@@ -30,6 +31,7 @@ Simulation::~Simulation() {
   VecDestroy(&U_);
   MatDestroy(&J_);
   MatDestroy(&P_);
+  MatDestroy(&compactSchur_);
   MatDestroy(&followerJ_);
   MatDestroy(&followerBlock_);
   KSPDestroy(&followerKsp_);
@@ -406,7 +408,7 @@ PetscErrorCode Simulation::solveFollowers(TS ts, double t, Vec X) {
 }
 
 PetscErrorCode Simulation::setUpSolver() {
-  PetscCall(SetSolverDefaults(physics_->layout()));
+  PetscCall(SetSolverDefaults(physics_->layout(), !opt_.ida));
   const char *drivers[] = {"monolithic", "simple"}, *predictors[] = {"none", "linear"},
              *couplings[] = {"monolithic", "partitioned"};
   PetscInt driver = 0, predictor = 1, coupling = 0, stall = 0;
@@ -459,6 +461,11 @@ PetscErrorCode Simulation::setUpSolver() {
   PetscCall(TSGetAdapt(ts_, &adapt));
   PetscCall(TSAdaptSetType(adapt, TSADAPTNONE));
   PetscCall(TSSetFromOptions(ts_));
+  {
+    SNES snes;
+    PetscCall(TSGetSNES(ts_, &snes));
+    PetscCall(attachCompactSchur(snes));
+  }
   PetscCall(excludeAlgebraicFromErrorTest());
   if (followersAfter_) PetscCall(setUpFollowerSolve());
   const bool partitioned = coupling == 1;
@@ -514,6 +521,14 @@ PetscErrorCode Simulation::setUpSolver() {
     PetscCall(history_.setUp(U_));
     PetscCall(predictor_.setUp(ts_, fieldSets_, history_));
   }
+  return 0;
+}
+
+PetscErrorCode Simulation::attachCompactSchur(SNES snes) {
+  const Layout &L = physics_->layout();
+  const int ip = L.find(FieldRole::Pressure);
+  PetscCall(AttachCompactSchurPreconditioner(snes, *assembler_, ip >= 0 ? L.fields[ip].offset : -1,
+                                             &compactSchur_));
   return 0;
 }
 

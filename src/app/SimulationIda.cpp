@@ -128,6 +128,7 @@ PetscErrorCode Simulation::runIda() {
   PetscCall(SNESSetDM(snes, mesh_.dm));
   PetscCall(SNESSetJacobian(snes, J_, P_ ? P_ : J_, Jacobian, &c));
   PetscCall(SNESSetFromOptions(snes));
+  PetscCall(attachCompactSchur(snes));
   if (physics_->layout().anyBounded()) {
     SNESLineSearch ls;
     PetscCall(SNESGetLineSearch(snes, &ls));

@@ -437,6 +437,7 @@ PetscErrorCode Assembler::jacobian(const StepContext &ctx, PetscReal shift, cons
   if (split_) holdFollowerRows();
   if (J) PetscCall(assemble(J));
   if (P) PetscCall(assemble(P)); // its pattern sums the rest
+  if (compactMatrix_) PetscCall(compact_.assemble(compactMatrix_));
   PetscCall(PetscLogEventEnd(kInsert, 0, 0, 0, 0));
   return 0;
 }
@@ -558,6 +559,10 @@ PetscErrorCode Assembler::derivativesT(const StepContext &ctx, PetscReal shift, 
   const int qd = nq_ * dim_, nsc = (int)seeds.components.size();
   const std::vector<int> &comps = seeds.components, &rows = seeds.rows;
   std::fill(rowBlock_.begin(), rowBlock_.end(), 0.0);
+  // The compact block's entries: the direct derivatives of its component's rows by its component.
+  const int cc = compact_.component(), cs = cc >= 0 ? seeds.position[cc] : -1;
+  const bool compact = cs >= 0 && std::find(rows.begin(), rows.end(), cc) != rows.end();
+  if (compact) compact_.zero();
   // The global-coupling blocks, in the tail of rowBlock_ (see createMatrix).
   double *cellGlobal = &rowBlock_[globalCoupling_], *globalRow = cellGlobal + ownedCells_.size() * nc_ * ng_,
          *globalGlobal = globalRow + globalStencilOffset_.back();
@@ -668,6 +673,13 @@ PetscErrorCode Assembler::derivativesT(const StepContext &ctx, PetscReal shift, 
           blk.at(r, pL, comps[i]) += Fad[r].dx(i);
           blk.at(r, pR, comps[i]) += Fad[r].dx(nsc + i);
         }
+      if (compact) {
+        const double dL = Fad[cc].dx(cs), dR = Fad[cc].dx(nsc + cs);
+        compact_.add(L, L, dL);
+        compact_.add(L, R, dR);
+        compact_.add(R, L, -dL);
+        compact_.add(R, R, -dR);
+      }
       addGlobalColumns(g0);
       chainGradients(L, 2 * nsc, seeds.flux);
       chainGradients(R, 2 * nsc + nq, seeds.flux);
@@ -682,6 +694,7 @@ PetscErrorCode Assembler::derivativesT(const StepContext &ctx, PetscReal shift, 
       blk.zero();
       for (int r : rows)
         for (int i = 0; i < nsc; ++i) blk.at(r, 0, comps[i]) += Fad[r].dx(i);
+      if (compact) compact_.add(L, L, Fad[cc].dx(cs));
       addGlobalColumns(g0);
       chainGradients(L, nsc, seeds.flux);
       if (ng_ > 0 && ownL) {
@@ -729,6 +742,7 @@ PetscErrorCode Assembler::derivativesT(const StepContext &ctx, PetscReal shift, 
     blk.zero();
     for (int r : rows)
       for (int i = 0; i < nsc; ++i) blk.at(r, 0, comps[i]) += Fad[r].dx(i) + shift * Fad[r].dx(nsc + i);
+    if (compact) compact_.add(c, c, Fad[cc].dx(cs) + shift * Fad[cc].dx(nsc + cs));
     addGlobalColumns(g0, g0 + ng_);
     chainGradients(c, 2 * nsc, seeds.cell);
     PetscCall(insert(c, 1.0));
@@ -764,8 +778,21 @@ PetscErrorCode Assembler::derivativesT(const StepContext &ctx, PetscReal shift, 
     const size_t o = std::lower_bound(ownedCells_.begin(), ownedCells_.end(), pinCell_) - ownedCells_.begin();
     std::fill(cellGlobal + (o * nc_ + ip) * ng_, cellGlobal + (o * nc_ + ip + 1) * ng_, 0.0);
     for (int j = 0; j < nc_; ++j) row[p * nc_ + j] = Fad[ip].dx(j);
+    if (compact && ip == cc) {
+      compact_.clearRow(pinCell_);
+      compact_.add(pinCell_, pinCell_, Fad[ip].dx(ip));
+    }
   }
   if (decoupleGlobals_) std::fill(cellGlobal, globalGlobal, 0.0);
+  return 0;
+}
+
+PetscErrorCode Assembler::createCompactBlock(int component, Mat *M) {
+  std::vector<PetscInt> cellGlobal(localIndex_.size());
+  for (size_t c = 0; c < cellGlobal.size(); ++c) cellGlobal[c] = this->cellGlobal((PetscInt)c);
+  PetscCall(compact_.setUp(mesh_.dm, component, ownedCells_, localIndex_, cellGlobal, neighbours_));
+  PetscCall(compact_.createMatrix(M));
+  compactMatrix_ = *M;
   return 0;
 }
 

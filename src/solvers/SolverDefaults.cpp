@@ -15,7 +15,7 @@ PetscErrorCode SetDefault(const char *name, const char *value) {
 }
 } // namespace
 
-PetscErrorCode SetSolverDefaults(const Layout &layout) {
+PetscErrorCode SetSolverDefaults(const Layout &layout, bool stepOperator) {
   PetscCall(SetDefault("-snes_type", "newtonls"));
   PetscCall(SetDefault("-ksp_type", "fgmres"));
   PetscCall(SetDefault("-ksp_rtol", "1e-6"));
@@ -67,17 +67,25 @@ PetscErrorCode SetSolverDefaults(const Layout &layout) {
   PetscCall(SetDefault((pm + "slsc_pc_hypre_boomeramg_relax_type_all").c_str(), l1)); // -pc_type slsc's P
   PetscCall(SetDefault("-simple_pressure_pc_hypre_boomeramg_relax_type_all", l1));
   if (pcSet) return 0; // the user's choice
-  // Velocity-pressure Schur complement with the SIMPLE approximation A11 - A10 diag(A00)^-1 A01
-  // (selfp), both blocks on BoomerAMG. With a free surface the water fraction joins the velocity
-  // block, so the pressure Schur complement stays the only saddle-point split.
-  // A pressure-dependent viscosity (Drucker-Prager soil) adds d(mu)/dp grad(v) to the momentum rows'
-  // pressure columns A01: selfp builds S from the assembled A01, so S carries that coupling too.
+  // Velocity-pressure Schur complement, both blocks on BoomerAMG. With a free surface the water fraction
+  // joins the velocity block, so the pressure Schur complement stays the only saddle-point split.
+  // Its preconditioning matrix is SIMPLE's pressure-correction Laplacian, the pressure's compact block
+  // (user: CompactSchurPreconditioner), where the split is the outer one; nested under the globals' split
+  // it exists only once the outer one is set up. There, with a viscoplastic stress, and where the Rhie-Chow
+  // coefficients are not the step's (IDA), it is SIMPLE's product A11 - A10 diag(A00)^-1 A01 (selfp):
+  // - a viscosity that jumps by orders of magnitude between neighbours, and a pressure-dependent one
+  //   (Drucker-Prager: d(mu)/dp grad(v) in the momentum rows' pressure columns A01), are in the assembled
+  //   product and not in the compact Laplacian, which then takes more Krylov iterations for the same time;
+  // - the compact Laplacian approximates the product where A10 diag(A00)^-1 A01 cancels the Rhie-Chow
+  //   reconstruction's part of A11, so where the Rhie-Chow coefficients are diag(A00)'s. Under IDA they are
+  //   a fixed step's, and at its small first steps the linear solves fail (docs/speed.md).
   // Granular dam 60x20, 100 steps of 1e-3 s: Krylov 6506 (lower), 5818 (full), 5816 (upper) at equal
   // wall time, so the cheaper lower factorisation stays.
   PetscCall(SetDefault((pre + "pc_type").c_str(), "fieldsplit"));
   PetscCall(SetDefault((pre + "pc_fieldsplit_type").c_str(), "schur"));
   PetscCall(SetDefault((pre + "pc_fieldsplit_schur_fact_type").c_str(), "lower"));
-  PetscCall(SetDefault((pre + "pc_fieldsplit_schur_precondition").c_str(), "selfp"));
+  PetscCall(SetDefault((pre + "pc_fieldsplit_schur_precondition").c_str(),
+                       nglobal || layout.viscoplastic || !stepOperator ? "selfp" : "user"));
   // Two splits: the pressure, and every other cell field together (a single velocity field keeps its
   // name, a group of fields is split "0"). A split of one field keeps the field's name: -fieldsplit_<name>_.
   std::string others;

@@ -147,6 +147,58 @@ private:
   int dim_ = 2;
 };
 
+// A scalar whose face flux and cell residual read the cells' values directly and, with Gradients, the
+// reconstructed gradient too, in terms of their own (whose derivatives by the values, the gradients held,
+// are zero). The compact block (CompactBlock) of the first is then the whole Jacobian of the second.
+template <bool Gradients> class CompactProbe : public PhysicsT<CompactProbe<Gradients>> {
+public:
+  static PetscErrorCode create(MPI_Comm, const Mesh &mesh, std::unique_ptr<Physics> *physics) {
+    auto m = std::make_unique<CompactProbe>();
+    m->layout_.dim = mesh.dim;
+    m->layout_.add("phi", 1, FieldRole::Fraction);
+    *physics = std::move(m);
+    return 0;
+  }
+  const Layout &layout() const override { return layout_; }
+  int numGradients() const override { return 1; }
+  bool boundaryInGradient(int, int) const override { return true; }
+  void initialState(const CellGeom &c, double *U) const override {
+    U[0] = 1 + 0.3 * std::sin(3 * c.x[0]) * std::cos(2 * c.x[1]);
+  }
+  template <class S>
+  void faceDifferencesT(const FaceGeom &, const CellGeom &, const CellGeom &, const S *UL, const S *UR,
+                        const S *, const StepContext &, S *d) const {
+    d[0] = UR[0] - UL[0];
+  }
+  template <class S>
+  void boundaryDifferencesT(const FaceGeom &f, const CellGeom &, const S *UP, const S *, const StepContext &,
+                            S *d) const {
+    d[0] = std::sin(f.x[0]) - UP[0];
+  }
+  template <class S>
+  void interiorFluxT(const FaceGeom &f, const CellGeom &, const CellGeom &, const S *UL, const S *UR,
+                     const S *QL, const S *QR, const S *, const StepContext &, S *F) const {
+    const S k = 1.0 + 0.5 * (UL[0] + UR[0]) * (UL[0] + UR[0]);
+    F[0] = -f.area * k * (UR[0] - UL[0]) / f.dist;
+    if (Gradients) F[0] += f.area * 0.2 * ((1 - f.lambda) * QL[0] + f.lambda * QR[0]) * f.n[0];
+  }
+  template <class S>
+  void boundaryFluxT(const FaceGeom &f, const CellGeom &, const S *UP, const S *QP, const S *,
+                     const StepContext &, S *F) const {
+    F[0] = f.area * 0.3 * UP[0] * UP[0];
+    if (Gradients) F[0] += f.area * 0.1 * QP[1];
+  }
+  template <class S>
+  void cellResidualT(const CellGeom &c, const S *U, const S *Udot, const S *Q, const S *, const S *,
+                     const StepContext &, S *R) const {
+    R[0] = c.volume * (Udot[0] + U[0] * U[0] * U[0]);
+    if (Gradients) R[0] += c.volume * 0.4 * Q[0] * Q[1];
+  }
+
+private:
+  Layout layout_;
+};
+
 } // namespace
 
 TEST(Jacobian, GlobalsInEveryKernel) {
@@ -164,6 +216,60 @@ TEST(Jacobian, GlobalsInEveryKernel) {
   const double e = test::JacobianError(*sim);
   PetscPrintf(PETSC_COMM_WORLD, "globals in every kernel: relative error %g\n", e);
   EXPECT_LT(e, 1e-7);
+}
+
+TEST(Jacobian, CompactBlockIsTheDerivativeWithTheGradientsHeld) {
+  // The compact block of a scalar whose fluxes also read its gradient equals the exact Jacobian of the same
+  // scalar without the gradient terms; the exact Jacobians of the two differ. The matrices of the two runs
+  // are compared through bilinear forms w^T M v of vectors given by the cells' centres, which no
+  // numbering of the cells (the ranks' partitions) changes.
+  ASSERT_EQ(RegisterPhysics("compact-probe", CompactProbe<true>::create), 0);
+  ASSERT_EQ(RegisterPhysics("compact-probe-direct", CompactProbe<false>::create), 0);
+  const std::string scene = "-dm_plex_box_faces 9,7 -holdfast_mesh_distortion 0.2 -holdfast_dt 0.1 "
+                            "-holdfast_time_end 0.1 -holdfast_output out/test_jacobian -pc_type lu "
+                            "-holdfast_physics ";
+  const auto weights = [](const double *x, int k) {
+    return k == 0 ? std::sin(3 * x[0]) * std::cos(2 * x[1]) + x[0] : std::exp(x[1]) - 0.5 * x[0] * x[1];
+  };
+  double direct[2], exact[2], compact[2]; // w^T M v for (w, v) = (f0, f1) and (f1, f0)
+  for (int g = 0; g < 2; ++g) {
+    auto sim = test::Scene(scene + (g ? "compact-probe" : "compact-probe-direct"), false);
+    TS ts = sim->ts();
+    Mat A, P, C = nullptr;
+    ASSERT_EQ(TSGetIJacobian(ts, &A, &P, NULL, NULL), 0);
+    if (g) {
+      ASSERT_EQ(sim->assembler().createCompactBlock(0, &C), 0);
+    }
+    Vec U = sim->solution(), Udot, f[2], Mv;
+    VecDuplicate(U, &Udot);
+    VecDuplicate(U, &Mv);
+    VecSet(Udot, 0.3);
+    ASSERT_EQ(Simulation::IJacobian(ts, 0.0, U, Udot, 10.0, A, P, sim.get()), 0);
+    for (int k = 0; k < 2; ++k) {
+      VecDuplicate(U, &f[k]);
+      PetscScalar *a;
+      VecGetArray(f[k], &a);
+      for (PetscInt c = 0; c < sim->mesh().numCells; ++c)
+        if (sim->assembler().ownedIndex(c) >= 0)
+          a[sim->assembler().ownedIndex(c)] = weights(sim->mesh().cells[c].x, k);
+      VecRestoreArray(f[k], &a);
+    }
+    for (int k = 0; k < 2; ++k) {
+      MatMult(A, f[1 - k], Mv);
+      VecDot(f[k], Mv, g ? &exact[k] : &direct[k]);
+      if (!g) continue;
+      MatMult(C, f[1 - k], Mv);
+      VecDot(f[k], Mv, &compact[k]);
+    }
+    for (Vec *w : {&Udot, &Mv, &f[0], &f[1]}) VecDestroy(w);
+    MatDestroy(&C);
+  }
+  for (int k = 0; k < 2; ++k) {
+    PetscPrintf(PETSC_COMM_WORLD, "compact block: w^T C v = %.15g, w^T J_direct v = %.15g, w^T J v = %.15g\n",
+                compact[k], direct[k], exact[k]);
+    EXPECT_NEAR(compact[k], direct[k], 1e-12 * std::abs(direct[k]));
+    EXPECT_GT(std::abs(exact[k] - direct[k]), 1e-3 * std::abs(direct[k])); // the gradient terms are there
+  }
 }
 
 TEST(Jacobian, CavityEveryConvectionScheme) {
