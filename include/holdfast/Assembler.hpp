@@ -83,7 +83,7 @@ private:
   };
   PetscErrorCode seedsOf(Part part, Seeds *seeds) const; // after gradientDerivatives
   PetscErrorCode derivativesOf(Part part, const StepContext &ctx, PetscReal shift, const PetscScalar *U,
-                               const PetscScalar *Udot); // into rowBlock_
+                               const PetscScalar *Udot); // into rows_
   template <class AD>
   PetscErrorCode derivativesT(const StepContext &ctx, PetscReal shift, const PetscScalar *U,
                               const PetscScalar *Udot, const Seeds &seeds);
@@ -104,7 +104,10 @@ private:
   void rowOf(size_t o, int r, Stencil stencil, Part part, std::vector<PetscScalar> *values,
              std::vector<PetscInt> *columns) const;
   PetscErrorCode addGlobalRows(Mat M, Part part); // this rank's parts of the global rows, added
-  PetscErrorCode assemble(Mat M); // rowBlock_ written into M by the pattern createMatrix gave it
+  PetscErrorCode assemble(Mat M);                 // rows_ written into M by the pattern createMatrix gave it
+  double *rowStorage();                           // rowBlock_, allocated
+  // Does M, a serial matrix of the whole exact stencil without globals, hold the row blocks as its values?
+  PetscErrorCode holdsRowBlocks(Mat M, bool *yes) const;
 
   Mesh &mesh_;
   Physics &phys_;
@@ -126,7 +129,7 @@ private:
   // per owned cell, the cells its part of the global rows depends on (sorted), and where that part starts
   std::vector<std::vector<PetscInt>> globalStencil_;
   std::vector<size_t> globalStencilOffset_;
-  size_t globalCoupling_ = 0; // where in rowBlock_ the global-coupling values start
+  size_t globalCoupling_ = 0; // where in the row blocks the global-coupling values start
   std::vector<PetscInt> localIndex_, ownedIndex_;
   std::vector<std::vector<PetscInt>> neighbours_; // per cell, the other cell of each interior face
   std::vector<double> minv_;                      // per cell and quantity: inverse LSQ matrix (dim x dim)
@@ -147,7 +150,11 @@ private:
   // columns of the globals in its rows (nc x ng), per owned cell its columns in the global rows (ng x its
   // global stencil's unknowns),
   // and this rank's part of the global rows' own columns (ng x ng)
+  // Allocated at the first pass that needs it (rowStorage): a pass into a matrix that holds the row blocks
+  // itself (holdsRowBlocks) writes into the matrix's values instead. rows_: where the last pass wrote.
   std::vector<double> rowBlock_;
+  size_t rowBlockSize_ = 0;
+  double *rows_ = nullptr;
   std::vector<size_t> rowOffset_;
   std::vector<PetscInt> globalDof_; // the global number of each local unknown
   // per owned cell, the cells of a one-ring matrix's rows (in global order), and for each cell of its

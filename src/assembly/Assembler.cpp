@@ -152,7 +152,7 @@ PetscErrorCode Assembler::setUp() {
     PetscCall(ISLocalToGlobalMappingApply(l2g, nlocal, globalDof_.data(), globalDof_.data()));
   }
   // Jacobian stencil of each owned cell: itself, its neighbours and theirs, in the order of their global
-  // numbers, so that a row of rowBlock_ is in the matrix's order.
+  // numbers, so that a row of the row blocks is in the matrix's order.
   const auto byGlobal = [this](PetscInt a, PetscInt b) { return globalOrder(a, b); };
   stencil_.assign(n, {});
   rowOffset_.assign(n + 1, 0);
@@ -204,9 +204,8 @@ PetscErrorCode Assembler::setUp() {
     globalStencilOffset_[o + 1] = globalStencilOffset_[o] + (size_t)ng_ * st.size() * nc_;
   }
   globalCoupling_ = rowOffset_[n];
-  rowBlock_.assign(globalCoupling_ + ownedCells_.size() * nc_ * ng_ + globalStencilOffset_.back() +
-                       (size_t)ng_ * ng_,
-                   0.0);
+  rowBlockSize_ =
+      globalCoupling_ + ownedCells_.size() * nc_ * ng_ + globalStencilOffset_.back() + (size_t)ng_ * ng_;
 
   // Gauge cell: the owned cell nearest the lower corner of the domain, the same on any rank count.
   pinCell_ = -1;
@@ -424,6 +423,7 @@ PetscErrorCode Assembler::jacobian(const StepContext &ctx, PetscReal shift, cons
   // pass also gives the leaders' rows' derivatives by them, to check that they are zero) once a step, the
   // leaders' at every Newton iterate.
   if (split_ && followers) {
+    rows_ = rowStorage();
     PetscCall(derivativesOf(Part::Followers, ctx, shift, U, Udot));
     PetscCall(PetscLogEventBegin(kInsert, 0, 0, 0, 0));
     PetscCall(checkFollowersUnread());
@@ -431,15 +431,29 @@ PetscErrorCode Assembler::jacobian(const StepContext &ctx, PetscReal shift, cons
     PetscCall(PetscLogEventEnd(kInsert, 0, 0, 0, 0));
   }
   if (!J && !P && (split_ || !followers)) return 0;
+  // A serial matrix of the whole exact stencil holds the row blocks in its own value array, in their order:
+  // the pass writes there, and the row blocks are never allocated.
+  bool inPlace = false;
+  if (J && !P && !followers && !split_) PetscCall(holdsRowBlocks(J, &inPlace));
+  if (inPlace)
+    PetscCall(MatSeqAIJGetArray(J, &rows_));
+  else
+    rows_ = rowStorage();
   PetscCall(derivativesOf(split_ ? Part::Leaders : Part::All, ctx, shift, U, Udot));
   PetscCall(PetscLogEventBegin(kInsert, 0, 0, 0, 0));
+  if (inPlace) PetscCall(MatSeqAIJRestoreArray(J, &rows_));
   if (!split_ && followers) PetscCall(assemble(followers));
   if (split_) holdFollowerRows();
-  if (J) PetscCall(assemble(J));
+  if (J && !inPlace) PetscCall(assemble(J));
   if (P) PetscCall(assemble(P)); // its pattern sums the rest
   if (compactMatrix_) PetscCall(compact_.assemble(compactMatrix_));
   PetscCall(PetscLogEventEnd(kInsert, 0, 0, 0, 0));
   return 0;
+}
+
+double *Assembler::rowStorage() {
+  if (rowBlock_.size() != rowBlockSize_) rowBlock_.assign(rowBlockSize_, 0.0);
+  return rowBlock_.data();
 }
 
 PetscErrorCode Assembler::seedsOf(Part part, Seeds *seeds) const {
@@ -513,7 +527,7 @@ PetscErrorCode Assembler::checkFollowersUnread() const {
   int row = -2, col = -1; // a leader row (-1: a global's) that reads follower component col
   for (PetscInt c : ownedCells_) {
     const size_t width = stencil_[c].size() * nc_;
-    const double *rows = &rowBlock_[rowOffset_[c]];
+    const double *rows = &rows_[rowOffset_[c]];
     for (int r = 0; r < nc_ && row < -1; ++r)
       for (size_t e = 0; e < width && !follower_[r]; ++e)
         if (follower_[e % nc_] && rows[r * width + e] != 0.0) {
@@ -522,7 +536,7 @@ PetscErrorCode Assembler::checkFollowersUnread() const {
           break;
         }
   }
-  const double *globalRow = &rowBlock_[globalCoupling_ + ownedCells_.size() * nc_ * ng_];
+  const double *globalRow = &rows_[globalCoupling_ + ownedCells_.size() * nc_ * ng_];
   for (size_t e = 0; e < globalStencilOffset_.back() && row < -1; ++e)
     if (follower_[e % nc_] && globalRow[e] != 0.0) {
       row = -1;
@@ -537,11 +551,11 @@ PetscErrorCode Assembler::checkFollowersUnread() const {
 }
 
 void Assembler::holdFollowerRows() {
-  double *cellGlobal = &rowBlock_[globalCoupling_];
+  double *cellGlobal = &rows_[globalCoupling_];
   for (size_t o = 0; o < ownedCells_.size(); ++o) {
     const PetscInt c = ownedCells_[o];
     const size_t width = stencil_[c].size() * nc_, p = stencilPosition(c, c);
-    double *rows = &rowBlock_[rowOffset_[c]];
+    double *rows = &rows_[rowOffset_[c]];
     for (int r = 0; r < nc_; ++r) {
       if (!follower_[r]) continue;
       std::fill(rows + r * width, rows + (r + 1) * width, 0.0);
@@ -552,19 +566,19 @@ void Assembler::holdFollowerRows() {
 }
 
 // One AD pass by the seeded columns: a derivative by a column outside them is not computed (zero in
-// rowBlock_, or a partial sum that the part's matrix does not hold).
+// the row blocks, or a partial sum that the part's matrix does not hold).
 template <class AD>
 PetscErrorCode Assembler::derivativesT(const StepContext &ctx, PetscReal shift, const PetscScalar *U,
                                        const PetscScalar *Udot, const Seeds &seeds) {
   const int qd = nq_ * dim_, nsc = (int)seeds.components.size();
   const std::vector<int> &comps = seeds.components, &rows = seeds.rows;
-  std::fill(rowBlock_.begin(), rowBlock_.end(), 0.0);
+  std::fill(rows_, rows_ + rowBlockSize_, 0.0);
   // The compact block's entries: the direct derivatives of its component's rows by its component.
   const int cc = compact_.component(), cs = cc >= 0 ? seeds.position[cc] : -1;
   const bool compact = cs >= 0 && std::find(rows.begin(), rows.end(), cc) != rows.end();
   if (compact) compact_.zero();
-  // The global-coupling blocks, in the tail of rowBlock_ (see createMatrix).
-  double *cellGlobal = &rowBlock_[globalCoupling_], *globalRow = cellGlobal + ownedCells_.size() * nc_ * ng_,
+  // The global-coupling blocks, in the tail of the row blocks (see createMatrix).
+  double *cellGlobal = &rows_[globalCoupling_], *globalRow = cellGlobal + ownedCells_.size() * nc_ * ng_,
          *globalGlobal = globalRow + globalStencilOffset_.back();
   // d(global row g)/d(unknown j of cell s), in the part of owned cell o's stencil
   auto globalRowAt = [&](size_t o, int g, PetscInt s, int j) -> double & {
@@ -625,7 +639,7 @@ PetscErrorCode Assembler::derivativesT(const StepContext &ctx, PetscReal shift, 
   auto insert = [&](PetscInt c, double sign) -> PetscErrorCode {
     if (ownedIndex_[c] < 0) return 0;
     const size_t width = stencil_[c].size() * nc_;
-    double *rowsOfC = &rowBlock_[rowOffset_[c]];
+    double *rowsOfC = &rows_[rowOffset_[c]];
     for (size_t s = 0; s < blk.cells.size(); ++s) {
       const size_t p = stencilPosition(c, blk.cells[s]);
       for (int r : rows)
@@ -773,7 +787,7 @@ PetscErrorCode Assembler::derivativesT(const StepContext &ctx, PetscReal shift, 
     for (int k = 0; k < nc_; ++k) UL[k] = AD(nc_, k, u[k]);
     phys_.pinResidual(mesh_.cells[pinCell_], UL.data(), ctx, Fad.data());
     const size_t width = stencil_[pinCell_].size() * nc_, p = stencilPosition(pinCell_, pinCell_);
-    double *row = &rowBlock_[rowOffset_[pinCell_] + ip * width];
+    double *row = &rows_[rowOffset_[pinCell_] + ip * width];
     std::fill(row, row + width, 0.0);
     const size_t o = std::lower_bound(ownedCells_.begin(), ownedCells_.end(), pinCell_) - ownedCells_.begin();
     std::fill(cellGlobal + (o * nc_ + ip) * ng_, cellGlobal + (o * nc_ + ip + 1) * ng_, 0.0);
@@ -848,20 +862,20 @@ void Assembler::rowOf(size_t o, int r, Stencil stencil, Part part, std::vector<P
   const bool ring = stencil == Stencil::OneRing;
   const std::vector<PetscInt> &cells = ring ? ringCells_[o] : st;
   const size_t width = st.size() * nc_;
-  const double *source = &rowBlock_[rowOffset_[c] + r * width];
   std::vector<double> &sum = rowSum_;
   sum.assign(cells.size() * nc_, 0.0);
-  for (size_t p = 0; p < st.size(); ++p) {
+  const double *source = rows_ ? &rows_[rowOffset_[c] + r * width] : nullptr; // none yet: zeros
+  for (size_t p = 0; p < st.size() && source; ++p) {
     const size_t q = ring ? ringPosition_[o][p] : p;
     for (int j = 0; j < nc_; ++j) sum[q * nc_ + j] += source[p * nc_ + j];
   }
   values->clear();
   if (columns) columns->clear();
-  const double *globals = &rowBlock_[globalCoupling_ + (o * nc_ + r) * ng_];
+  const double *globals = rows_ ? &rows_[globalCoupling_ + (o * nc_ + r) * ng_] : nullptr;
   bool globalsDue = ng_ > 0 && holds(part, r, -1, false);
   auto addGlobals = [&] {
     for (int k = 0; k < ng_; ++k) {
-      values->push_back(globals[k]);
+      values->push_back(globals ? globals[k] : 0.0);
       if (columns) columns->push_back(gIndex_ + k);
     }
     globalsDue = false;
@@ -882,7 +896,9 @@ PetscErrorCode Assembler::addGlobalRows(Mat M, Part part) {
   if (!ng_) return 0;
   // Each rank adds its cells' parts and its part of the globals' own block.
   std::vector<PetscInt> held;
-  const double *globalRow = &rowBlock_[globalCoupling_ + ownedCells_.size() * nc_ * ng_],
+  std::vector<double> none(rows_ ? 0 : rowBlockSize_ - globalCoupling_, 0.0); // no Jacobian yet: zeros
+  const double *globalRow = rows_ ? &rows_[globalCoupling_ + ownedCells_.size() * nc_ * ng_]
+                                  : none.data() + ownedCells_.size() * nc_ * ng_,
                *globalGlobal = globalRow + globalStencilOffset_.back();
   for (size_t o = 0; o < ownedCells_.size(); ++o) {
     const std::vector<PetscInt> &st = globalStencil_[o];
@@ -912,7 +928,8 @@ PetscErrorCode Assembler::assemble(Mat M) {
   PetscCheck(box, PetscObjectComm((PetscObject)M), PETSC_ERR_ARG_WRONG,
              "The Jacobian's matrices are made by Assembler::createMatrix");
   PetscCall(PetscContainerGetPointer(box, (void **)&pattern));
-  // A cell's row in rowBlock_ is the matrix's row where the matrix holds every entry of the exact stencil.
+  // A cell's row in the row blocks is the matrix's row where the matrix holds every entry of the exact
+  // stencil.
   const bool whole = pattern->stencil == Stencil::Exact && pattern->part == Part::All && ng_ == 0;
   if (ng_) PetscCall(MatZeroEntries(M)); // the global rows are sums over the ranks
   std::vector<PetscScalar> values;
@@ -920,7 +937,7 @@ PetscErrorCode Assembler::assemble(Mat M) {
     const PetscInt c = ownedCells_[o];
     for (int r = 0; r < nc_; ++r) {
       const PetscInt row = globalDof_[localIndex_[c] + r];
-      const double *v = &rowBlock_[rowOffset_[c] + r * stencil_[c].size() * nc_];
+      const double *v = &rows_[rowOffset_[c] + r * stencil_[c].size() * nc_];
       if (!whole) {
         rowOf(o, r, pattern->stencil, pattern->part, &values, nullptr);
         v = values.data();
@@ -935,6 +952,19 @@ PetscErrorCode Assembler::assemble(Mat M) {
   }
   PetscCall(MatAssemblyBegin(M, MAT_FINAL_ASSEMBLY));
   PetscCall(MatAssemblyEnd(M, MAT_FINAL_ASSEMBLY));
+  return 0;
+}
+
+PetscErrorCode Assembler::holdsRowBlocks(Mat M, bool *yes) const {
+  *yes = false;
+  PetscContainer box = nullptr;
+  PetscCall(PetscObjectQuery((PetscObject)M, kPatternKey, (PetscObject *)&box));
+  if (!box || ng_) return 0;
+  MatrixPattern *pattern;
+  PetscCall(PetscContainerGetPointer(box, (void **)&pattern));
+  PetscBool seq;
+  PetscCall(PetscObjectTypeCompare((PetscObject)M, MATSEQAIJ, &seq));
+  *yes = seq && pattern->stencil == Stencil::Exact && pattern->part == Part::All;
   return 0;
 }
 
