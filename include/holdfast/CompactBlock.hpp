@@ -27,8 +27,7 @@ public:
                        const std::vector<PetscInt> &localIndex, const std::vector<PetscInt> &cellGlobal,
                        const std::vector<std::vector<PetscInt>> &neighbours);
   PetscErrorCode createMatrix(Mat *M) const;
-  int component() const { return component_; }
-  bool active() const { return component_ >= 0; }
+  int component() const { return component_; } // -1 before setUp
 
   void zero() { std::fill(values_.begin(), values_.end(), 0.0); }
   // d(row cell's equation)/d(column cell's unknown); a row of a cell this rank does not own is skipped.

@@ -51,7 +51,8 @@ PetscErrorCode CompactBlock::setUp(DM dm, int component, const std::vector<Petsc
     std::sort(row.begin(), row.end(), [this](PetscInt x, PetscInt y) { return index_[x] < index_[y]; });
     row.erase(std::unique(row.begin(), row.end()), row.end());
     for (PetscInt s : row)
-      PetscCheck(index_[s] >= 0, comm, PETSC_ERR_PLIB, "A face neighbour of an owned cell has no row");
+      PetscCheck(index_[s] >= 0, PETSC_COMM_SELF, PETSC_ERR_PLIB,
+                 "A face neighbour of an owned cell has no row");
     offset_[o + 1] = offset_[o] + row.size();
     rows_[o] = index_[c];
   }
