@@ -267,7 +267,7 @@ TEST(Jacobian, CompactBlockIsTheDerivativeWithTheGradientsHeld) {
   for (int k = 0; k < 2; ++k) {
     PetscPrintf(PETSC_COMM_WORLD, "compact block: w^T C v = %.15g, w^T J_direct v = %.15g, w^T J v = %.15g\n",
                 compact[k], direct[k], exact[k]);
-    EXPECT_NEAR(compact[k], direct[k], 1e-12 * std::abs(direct[k]));
+    EXPECT_NEAR(compact[k], direct[k], 1e-14 * std::abs(direct[k]));       // the same sums, in another order
     EXPECT_GT(std::abs(exact[k] - direct[k]), 1e-3 * std::abs(direct[k])); // the gradient terms are there
   }
 }
