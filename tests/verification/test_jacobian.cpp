@@ -17,6 +17,11 @@ const std::string kColumn =
     "-ic_water_box 0,0.057,0,0.114 -ic_velocity 0.05,0.02 -holdfast_dt 1e-3 -holdfast_time_end 0.004 "
     "-holdfast_output out/test_jacobian -pc_type lu ";
 
+// A smooth, nonuniform scalar field for the test physics' initial states.
+double SmoothScalar(const double *x) {
+  return 1 + 0.3 * std::sin(3 * x[0]) * std::cos(2 * x[1]);
+}
+
 // A physics made to reach every path of the globals through the assembler: a scalar phi and two global
 // unknowns a that enter the face differences (so the gradients), the interior and boundary fluxes, the
 // cell residual (with their rates), and a sum over the cells, a sum over the boundary faces (reading the
@@ -35,9 +40,7 @@ public:
   const Layout &layout() const override { return layout_; }
   int numGradients() const override { return 1; }
   bool boundaryInGradient(int, int) const override { return true; }
-  void initialState(const CellGeom &c, double *U) const override {
-    U[0] = 1 + 0.3 * std::sin(3 * c.x[0]) * std::cos(2 * c.x[1]);
-  }
+  void initialState(const CellGeom &c, double *U) const override { U[0] = SmoothScalar(c.x); }
   void initialGlobals(double *G) const override {
     G[0] = 0.7;
     G[1] = -0.4;
@@ -107,7 +110,7 @@ public:
   int numGradients() const override { return 2; }
   bool boundaryInGradient(int, int) const override { return true; }
   void initialState(const CellGeom &c, double *U) const override {
-    U[0] = 1 + 0.3 * std::sin(3 * c.x[0]) * std::cos(2 * c.x[1]);
+    U[0] = SmoothScalar(c.x);
     U[1] = 0.5 + 0.2 * std::cos(4 * c.x[0] + c.x[1]);
   }
   template <class S>
@@ -162,9 +165,7 @@ public:
   const Layout &layout() const override { return layout_; }
   int numGradients() const override { return 1; }
   bool boundaryInGradient(int, int) const override { return true; }
-  void initialState(const CellGeom &c, double *U) const override {
-    U[0] = 1 + 0.3 * std::sin(3 * c.x[0]) * std::cos(2 * c.x[1]);
-  }
+  void initialState(const CellGeom &c, double *U) const override { U[0] = SmoothScalar(c.x); }
   template <class S>
   void faceDifferencesT(const FaceGeom &, const CellGeom &, const CellGeom &, const S *UL, const S *UR,
                         const S *, const StepContext &, S *d) const {
