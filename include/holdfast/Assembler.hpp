@@ -98,6 +98,7 @@ private:
   PetscInt cellGlobal(PetscInt c) const { return globalDof_[localIndex_[c]]; } // its first unknown's
   bool globalOrder(PetscInt a, PetscInt b) const { return cellGlobal(a) < cellGlobal(b); } // of cells
   size_t stencilPosition(PetscInt c, PetscInt s) const; // of cell s in owned cell c's stencil
+  void buildBlockPlans();                               // faceBlock_, cellBlock_ and their places
   void buildRing();                                     // ringCells_, ringPosition_
   // Row r of owned cell o (its place in ownedCells_) as a matrix of this stencil and part holds it: its
   // values in the order of their global columns and, if asked, the columns.
@@ -114,6 +115,7 @@ private:
   int dim_, nc_, nq_;
   PetscInt pinCell_ = -1; // local cell whose pinned component carries the gauge condition
   int gradientSeeds_ = 0; // derivatives of the largest cell's gradients: their derivative type (AD.hpp)
+  int maxNeighbours_ = 0; // the most face neighbours of any cell, on any rank
   std::vector<int> fluxGradients_, cellGradients_; // gradient entries (q * dim + k) seeded at faces, cells
   // Global unknowns: ng_ of them, held by the first rank at local offset gLocal_ and owned offset gOwned_
   // (-1 elsewhere), global index gIndex_ everywhere; their values and rates G_ (2 ng_), broadcast at each
@@ -156,6 +158,16 @@ private:
   size_t rowBlockSize_ = 0;
   double *rows_ = nullptr;
   std::vector<size_t> rowOffset_;
+  // The local blocks an AD pass adds into the row blocks, fixed by the mesh, so that no pass searches a
+  // stencil: per face, its two cells and their neighbours; per owned cell, itself and its neighbours (each
+  // cell once, in blockCells_ from start on). placeLeft_ and placeRight_ hold, per entry of blockCells_,
+  // its place in the stencil of the face's left (or the owned cell) and right cell, where that is owned.
+  struct BlockPlan {
+    size_t start = 0, count = 0;
+  };
+  std::vector<BlockPlan> faceBlock_, cellBlock_; // per face; per local cell
+  std::vector<PetscInt> blockCells_;
+  std::vector<uint32_t> placeLeft_, placeRight_;
   std::vector<PetscInt> globalDof_; // the global number of each local unknown
   // per owned cell, the cells of a one-ring matrix's rows (in global order), and for each cell of its
   // stencil the place of the ring cell its entries are summed into

@@ -1,6 +1,7 @@
 #include "holdfast/Assembler.hpp"
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace holdfast {
 
@@ -36,29 +37,72 @@ void invertSymmetric(int dim, double *M, double *Minv) {
 
 // Local dense block of a face or cell contribution: rows = nc equations of one cell, columns =
 // every unknown of a small list of cells, and the ng global unknowns.
+// Its cells are a face's two cells and their neighbours, or a cell and its neighbours (Assembler::BlockPlan).
 struct Block {
-  std::vector<PetscInt> cells;
-  std::vector<double> values;  // row-major nc x (cells.size() * nc)
+  const PetscInt *cells = nullptr;
+  size_t count = 0;
+  std::vector<double> values;  // row-major nc x (count * nc)
   std::vector<double> globals; // row-major nc x ng
   int nc = 0, ng = 0;
-  void reset(int ncomp, int nglobal) {
+  // the cells, each once, and all entries zero
+  void reset(int ncomp, int nglobal, const PetscInt *blockCells, size_t n) {
     nc = ncomp;
     ng = nglobal;
-    cells.clear();
-  }
-  int position(PetscInt cell) {
-    for (size_t i = 0; i < cells.size(); ++i)
-      if (cells[i] == cell) return (int)i;
-    cells.push_back(cell);
-    return (int)cells.size() - 1;
-  }
-  void zero() {
-    values.assign((size_t)nc * cells.size() * nc, 0.0);
+    cells = blockCells;
+    count = n;
+    values.assign((size_t)nc * count * nc, 0.0);
     globals.assign((size_t)nc * ng, 0.0);
   }
-  double &at(int row, int pos, int comp) { return values[(size_t)row * cells.size() * nc + pos * nc + comp]; }
+  int position(PetscInt cell) const {
+    size_t i = 0;
+    while (cells[i] != cell) ++i; // the block holds every cell its contribution reads
+    return (int)i;
+  }
+  double &at(int row, int pos, int comp) { return values[((size_t)row * count + pos) * nc + comp]; }
   double &global(int row, int k) { return globals[(size_t)row * ng + k]; }
 };
+
+// rows (NC of them, width apart) += sign * block (NC x count * NC), the block's cell s at place[s] of the
+// rows. The number of components known at compile time lets the compiler unroll and vectorise the loops
+// (NC = 0: any number, nc).
+template <int NC>
+void AddBlockT(int nc, double *rows, size_t width, const double *block, size_t count, const uint32_t *place,
+               double sign) {
+  const int n = NC > 0 ? NC : nc;
+  for (int r = 0; r < n; ++r) {
+    double *row = rows + r * width;
+    const double *b = block + (size_t)r * count * n;
+    for (size_t s = 0; s < count; ++s) {
+      double *d = row + (size_t)place[s] * n;
+      const double *v = b + s * n;
+      for (int j = 0; j < n; ++j) d[j] += sign * v[j];
+    }
+  }
+}
+
+void AddBlock(int nc, double *rows, size_t width, const double *block, size_t count, const uint32_t *place,
+              double sign) {
+  switch (nc) {
+  case 1:
+    return AddBlockT<1>(nc, rows, width, block, count, place, sign);
+  case 2:
+    return AddBlockT<2>(nc, rows, width, block, count, place, sign);
+  case 3:
+    return AddBlockT<3>(nc, rows, width, block, count, place, sign);
+  case 4:
+    return AddBlockT<4>(nc, rows, width, block, count, place, sign);
+  case 5:
+    return AddBlockT<5>(nc, rows, width, block, count, place, sign);
+  case 6:
+    return AddBlockT<6>(nc, rows, width, block, count, place, sign);
+  case 7:
+    return AddBlockT<7>(nc, rows, width, block, count, place, sign);
+  case 8:
+    return AddBlockT<8>(nc, rows, width, block, count, place, sign);
+  default:
+    return AddBlockT<0>(nc, rows, width, block, count, place, sign);
+  }
+}
 
 // -log_view events: where the Jacobian's time goes.
 PetscLogEvent kGradientAD = 0, kFluxAD = 0, kInsert = 0;
@@ -139,6 +183,7 @@ PetscErrorCode Assembler::setUp() {
     cellGradients_.push_back(m);
     if (phys_.fluxReadsGradient(m / dim_)) fluxGradients_.push_back(m);
   }
+  maxNeighbours_ = (int)maxNeighbours;
   gradientSeeds_ = (int)(1 + maxNeighbours) * nc_ + ng_;
   PetscCall(PetscInfo(NULL, "holdfast: %d derivatives per cell's gradients\n", gradientSeeds_));
 
@@ -176,6 +221,7 @@ PetscErrorCode Assembler::setUp() {
       ownedOrder_[c] = (PetscInt)ownedCells_.size();
       ownedCells_.push_back(c);
     }
+  buildBlockPlans();
   G_.assign(2 * ng_, 0.0); // the globals, then their rates
   if (ng_ > 0) {
     PetscInt goff = 0;
@@ -292,19 +338,25 @@ void Assembler::gradients(const PetscScalar *U, const StepContext &ctx) {
 template <class AD> void Assembler::gradientDerivatives(const PetscScalar *U, const StepContext &ctx) {
   const PetscInt n = mesh_.numCells;
   const int qd = nq_ * dim_;
-  std::vector<AD> UP(nc_), UN(nc_), GA(ng_), delta(nq_), acc(qd);
+  // Seeds: the cell's unknowns, its neighbours' (neighbour j at j * nc), the globals, in the same places for
+  // every cell, so that each cell and face sets the values only (as in derivativesT).
+  const int g0 = (int)(1 + maxNeighbours_) * nc_, nvar = g0 + ng_;
+  std::vector<AD> UP(nc_), GA(ng_), delta(nq_), acc(qd);
+  std::vector<std::vector<AD>> UN(maxNeighbours_ + 1, std::vector<AD>(nc_));
+  for (int k = 0; k < nc_; ++k) UP[k] = AD(nvar, k, 0.0);
+  for (size_t j = 1; j < UN.size(); ++j)
+    for (int k = 0; k < nc_; ++k) UN[j][k] = AD(nvar, (int)j * nc_ + k, 0.0);
+  for (int k = 0; k < ng_; ++k) GA[k] = AD(nvar, g0 + k, G_[k]);
   dQ_.clear(); // its capacity stays: no allocation per Jacobian
   for (PetscInt c = 0; c < n; ++c) {
     if (mesh_.level[c] > 1) {
       std::fill(&dQRow_[(size_t)c * qd + 1], &dQRow_[(size_t)(c + 1) * qd + 1], dQ_.size());
       continue;
     }
-    // seeds: the cell's unknowns, its neighbours', the globals
-    const int g0 = (int)(1 + neighbours_[c].size()) * nc_, nvar = g0 + ng_;
+    const int seeded = (int)(1 + neighbours_[c].size()) * nc_; // the cell's and its neighbours' seeds
     const double *u = cellState(U, c);
-    for (int k = 0; k < nc_; ++k) UP[k] = AD(nvar, k, u[k]);
-    for (int k = 0; k < ng_; ++k) GA[k] = AD(nvar, g0 + k, G_[k]);
-    for (auto &a : acc) a = AD(nvar, 0.0);
+    for (int k = 0; k < nc_; ++k) UP[k].val() = u[k];
+    for (auto &a : acc) a = 0.0;
     int j = 0;
     for (int id : mesh_.cellFaces[c]) {
       const FaceGeom &f = mesh_.faces[id];
@@ -312,12 +364,13 @@ template <class AD> void Assembler::gradientDerivatives(const PetscScalar *U, co
       if (f.right >= 0) {
         ++j;
         const double *un = cellState(U, f.left == c ? f.right : f.left);
-        for (int k = 0; k < nc_; ++k) UN[k] = AD(nvar, j * nc_ + k, un[k]);
+        std::vector<AD> &N = UN[j];
+        for (int k = 0; k < nc_; ++k) N[k].val() = un[k];
         const CellGeom &cl = mesh_.cells[f.left], &cr = mesh_.cells[f.right];
         if (f.left == c)
-          phys_.faceDifferences(f, cl, cr, UP.data(), UN.data(), GA.data(), ctx, delta.data());
+          phys_.faceDifferences(f, cl, cr, UP.data(), N.data(), GA.data(), ctx, delta.data());
         else
-          phys_.faceDifferences(f, cl, cr, UN.data(), UP.data(), GA.data(), ctx, delta.data());
+          phys_.faceDifferences(f, cl, cr, N.data(), UP.data(), GA.data(), ctx, delta.data());
       } else
         phys_.boundaryDifferences(f, mesh_.cells[c], UP.data(), GA.data(), ctx, delta.data());
       for (int q = 0; q < nq_; ++q) {
@@ -332,7 +385,7 @@ template <class AD> void Assembler::gradientDerivatives(const PetscScalar *U, co
         for (int b = 0; b < dim_; ++b) s += Mi[a * dim_ + b] * acc[q * dim_ + b];
         Q_[(size_t)c * qd + q * dim_ + a] = s.val();
         const double *dx = &s.fastAccessDx(0);
-        for (int slot = 0, v = 0; v < g0; ++slot)
+        for (int slot = 0, v = 0; v < seeded; ++slot)
           for (int k = 0; k < nc_; ++k, ++v)
             if (dx[v] != 0.0) dQ_.push_back({slot, k, dx[v]});
         for (int k = 0; k < ng_; ++k)
@@ -587,17 +640,17 @@ PetscErrorCode Assembler::derivativesT(const StepContext &ctx, PetscReal shift, 
     return globalRow[globalStencilOffset_[o] + ((size_t)g * st.size() + p) * nc_ + j];
   };
   Block blk;
-  std::vector<AD> UL(nc_), UR(nc_), QL(qd), QR(qd), Fad(nc_), Udad(nc_), GA(ng_), GdA(ng_), RG(ng_);
+  std::vector<AD> Fad(nc_), RG(ng_);
   std::vector<int> pos;
-  // Columns of a contribution: the cell, its neighbours (through its gradients), registered before
-  // the block is zeroed.
-  auto registerStencil = [&](PetscInt c) {
-    blk.position(c);
-    for (PetscInt nb : neighbours_[c]) blk.position(nb);
-  };
+  auto resetBlock = [&](const BlockPlan &plan) { blk.reset(nc_, ng_, &blockCells_[plan.start], plan.count); };
+  // The inputs of each kind of contribution are seeded once: their seeds are in the same places for every
+  // face or cell, which then sets their values only (setValues). Assigning a fixed-length derivative type
+  // anew would rewrite all of its derivatives, for every input of every face.
   // The globals seeded at g0, g0 + 1, ..., their rates (where a kernel reads them) at gd0, gd0 + 1, ...
-  // (constants when the pass does not seed the globals)
-  auto seedGlobals = [&](int nvar, int g0, int gd0 = -1) {
+  // (constants when the pass does not seed the globals), with their values, which hold for the whole pass.
+  auto seedGlobals = [&](int nvar, int g0, int gd0, std::vector<AD> &GA, std::vector<AD> &GdA) {
+    GA.resize(ng_);
+    GdA.resize(ng_);
     for (int k = 0; k < ng_; ++k) {
       GA[k] = seeds.globals ? AD(nvar, g0 + k, G_[k]) : AD(G_[k]);
       GdA[k] = seeds.globals && gd0 >= 0 ? AD(nvar, gd0 + k, G_[ng_ + k]) : AD(G_[ng_ + k]);
@@ -609,10 +662,46 @@ PetscErrorCode Assembler::derivativesT(const StepContext &ctx, PetscReal shift, 
         blk.global(r, k) += Fad[r].dx(g0 + k) + (gd0 >= 0 ? shift * Fad[r].dx(gd0 + k) : 0.0);
   };
   // The cell components seeded at k0 + their place among the seeded ones, the others constants.
-  auto seedState = [&](const double *u, int nvar, int k0, std::vector<AD> &A) {
+  auto seedState = [&](int nvar, int k0, std::vector<AD> &A) {
+    A.resize(nc_);
     for (int k = 0; k < nc_; ++k)
-      A[k] = seeds.position[k] >= 0 ? AD(nvar, k0 + seeds.position[k], u[k]) : AD(u[k]);
+      A[k] = seeds.position[k] >= 0 ? AD(nvar, k0 + seeds.position[k], 0.0) : AD(0.0);
   };
+  // The gradient entries seeded at k0, k0 + 1, ..., the others constants.
+  auto seedGradients = [&](int nvar, int k0, const std::vector<int> &entries, std::vector<AD> &A) {
+    A.assign(qd, AD(0.0));
+    for (size_t e = 0; e < entries.size(); ++e) A[entries[e]] = AD(nvar, k0 + (int)e, 0.0);
+  };
+  auto setValues = [](std::vector<AD> &A, const double *v) {
+    for (size_t k = 0; k < A.size(); ++k) A[k].val() = v[k];
+  };
+  const int nq = (int)seeds.flux.size(), nqc = (int)seeds.cell.size();
+  // Interior faces: the left cell's unknowns, the right cell's, the gradients the flux reads of each, the
+  // globals.
+  const int gI = 2 * (nsc + nq), nvarI = gI + ng_;
+  std::vector<AD> UL, UR, QL, QR, GI, GdI;
+  seedState(nvarI, 0, UL);
+  seedState(nvarI, nsc, UR);
+  seedGradients(nvarI, 2 * nsc, seeds.flux, QL);
+  seedGradients(nvarI, 2 * nsc + nq, seeds.flux, QR);
+  seedGlobals(nvarI, gI, -1, GI, GdI);
+  // Boundary faces: the cell's unknowns, the gradients the flux reads, the globals.
+  const int gB = nsc + nq, nvarB = gB + ng_;
+  std::vector<AD> UB, QB, GB, GdB;
+  seedState(nvarB, 0, UB);
+  seedGradients(nvarB, nsc, seeds.flux, QB);
+  seedGlobals(nvarB, gB, -1, GB, GdB);
+  // Cells: the unknowns, their rates, all gradients, the globals and their rates.
+  const int gC = 2 * nsc + nqc, nvarC = gC + 2 * ng_;
+  std::vector<AD> UC, UdC, QC, GC, GdC;
+  seedState(nvarC, 0, UC);
+  seedState(nvarC, nsc, UdC);
+  seedGradients(nvarC, 2 * nsc, seeds.cell, QC);
+  seedGlobals(nvarC, gC, gC + ng_, GC, GdC);
+  // A cell's part of the global rows: its unknowns, the globals.
+  std::vector<AD> UG, GG, GdG;
+  seedState(nsc + ng_, 0, UG);
+  seedGlobals(nsc + ng_, nsc, -1, GG, GdG);
   // Adds d(contribution)/d(gradients of c) * d(gradients of c)/d(seeded unknowns, globals) to the block.
   // entries: the gradient entries seeded, at seed0, seed0 + 1, ...
   auto chainGradients = [&](PetscInt c, int seed0, const std::vector<int> &entries) {
@@ -635,19 +724,18 @@ PetscErrorCode Assembler::derivativesT(const StepContext &ctx, PetscReal shift, 
       }
   };
   // Adds sign * block to the rows of owned cell c, kept densely over c's stencil (and the globals'
-  // columns) until the end.
-  auto insert = [&](PetscInt c, double sign) -> PetscErrorCode {
+  // columns) until the end; place: the block's cells' places in c's stencil.
+  const bool whole = nsc == nc_ && (int)rows.size() == nc_;
+  auto insert = [&](PetscInt c, double sign, const uint32_t *place) -> PetscErrorCode {
     if (ownedIndex_[c] < 0) return 0;
     const size_t width = stencil_[c].size() * nc_;
     double *rowsOfC = &rows_[rowOffset_[c]];
-    for (size_t s = 0; s < blk.cells.size(); ++s) {
-      const size_t p = stencilPosition(c, blk.cells[s]);
-      for (int r : rows)
-        if (nsc == nc_)
-          for (int j = 0; j < nc_; ++j) rowsOfC[r * width + p * nc_ + j] += sign * blk.at(r, (int)s, j);
-        else
-          for (int j : comps) rowsOfC[r * width + p * nc_ + j] += sign * blk.at(r, (int)s, j);
-    }
+    if (whole)
+      AddBlock(nc_, rowsOfC, width, blk.values.data(), blk.count, place, sign);
+    else
+      for (size_t s = 0; s < blk.count; ++s)
+        for (int r : rows)
+          for (int j : comps) rowsOfC[r * width + place[s] * nc_ + j] += sign * blk.at(r, (int)s, j);
     double *globalsOfC = cellGlobal + (size_t)ownedOrder_[c] * nc_ * ng_;
     for (int r : rows)
       for (int k = 0; k < ng_; ++k) globalsOfC[r * ng_ + k] += sign * blk.global(r, k);
@@ -655,32 +743,21 @@ PetscErrorCode Assembler::derivativesT(const StepContext &ctx, PetscReal shift, 
   };
 
   PetscCall(PetscLogEventBegin(kFluxAD, 0, 0, 0, 0)); // face and cell AD with the chain rule
-  for (const FaceGeom &f : mesh_.faces) {
+  for (size_t fi = 0; fi < mesh_.faces.size(); ++fi) {
+    const FaceGeom &f = mesh_.faces[fi];
     const PetscInt L = f.left, R = f.right;
     const bool ownL = ownedIndex_[L] >= 0, ownR = R >= 0 && ownedIndex_[R] >= 0;
     if (!ownL && !ownR) continue;
-    blk.reset(nc_, ng_);
-    const double *uL = cellState(U, L);
-    const int nq = (int)seeds.flux.size();
+    const BlockPlan &plan = faceBlock_[fi];
     if (R >= 0) {
-      const int g0 = 2 * (nsc + nq), nvar = g0 + ng_;
-      seedState(uL, nvar, 0, UL);
-      seedState(cellState(U, R), nvar, nsc, UR);
-      for (int m = 0; m < qd; ++m) { // constants, but for the gradients the flux reads
-        QL[m] = AD(Q_[(size_t)L * qd + m]);
-        QR[m] = AD(Q_[(size_t)R * qd + m]);
-      }
-      for (int e = 0; e < nq; ++e) {
-        const int m = seeds.flux[e];
-        QL[m] = AD(nvar, 2 * nsc + e, Q_[(size_t)L * qd + m]);
-        QR[m] = AD(nvar, 2 * nsc + nq + e, Q_[(size_t)R * qd + m]);
-      }
-      seedGlobals(nvar, g0);
+      const int g0 = gI;
+      setValues(UL, cellState(U, L));
+      setValues(UR, cellState(U, R));
+      setValues(QL, &Q_[(size_t)L * qd]);
+      setValues(QR, &Q_[(size_t)R * qd]);
       phys_.interiorFlux(f, mesh_.cells[L], mesh_.cells[R], UL.data(), UR.data(), QL.data(), QR.data(),
-                         GA.data(), ctx, Fad.data());
-      registerStencil(L);
-      registerStencil(R);
-      blk.zero();
+                         GI.data(), ctx, Fad.data());
+      resetBlock(plan);
       const int pL = blk.position(L), pR = blk.position(R);
       for (int r : rows)
         for (int i = 0; i < nsc; ++i) {
@@ -698,14 +775,11 @@ PetscErrorCode Assembler::derivativesT(const StepContext &ctx, PetscReal shift, 
       chainGradients(L, 2 * nsc, seeds.flux);
       chainGradients(R, 2 * nsc + nq, seeds.flux);
     } else {
-      const int g0 = nsc + nq, nvar = g0 + ng_;
-      seedState(uL, nvar, 0, UL);
-      for (int m = 0; m < qd; ++m) QL[m] = AD(Q_[(size_t)L * qd + m]);
-      for (int e = 0; e < nq; ++e) QL[seeds.flux[e]] = AD(nvar, nsc + e, Q_[(size_t)L * qd + seeds.flux[e]]);
-      seedGlobals(nvar, g0);
-      phys_.boundaryFlux(f, mesh_.cells[L], UL.data(), QL.data(), GA.data(), ctx, Fad.data());
-      registerStencil(L);
-      blk.zero();
+      const int g0 = gB;
+      setValues(UB, cellState(U, L));
+      setValues(QB, &Q_[(size_t)L * qd]);
+      phys_.boundaryFlux(f, mesh_.cells[L], UB.data(), QB.data(), GB.data(), ctx, Fad.data());
+      resetBlock(plan);
       for (int r : rows)
         for (int i = 0; i < nsc; ++i) blk.at(r, 0, comps[i]) += Fad[r].dx(i);
       if (compact) compact_.add(L, L, Fad[cc].dx(cs));
@@ -715,7 +789,7 @@ PetscErrorCode Assembler::derivativesT(const StepContext &ctx, PetscReal shift, 
         // This face's part of the global rows, seeded as its flux: its cell's unknowns, the gradients the
         // flux reads (chained to the cell's neighbours and the globals), the globals.
         for (auto &r : RG) r = 0.0;
-        phys_.boundaryGlobalResidual(f, mesh_.cells[L], UL.data(), QL.data(), GA.data(), ctx, RG.data());
+        phys_.boundaryGlobalResidual(f, mesh_.cells[L], UB.data(), QB.data(), GB.data(), ctx, RG.data());
         const size_t o = ownedOrder_[L];
         for (int g = 0; g < ng_; ++g) {
           for (int i = 0; i < nsc; ++i) globalRowAt(o, g, L, comps[i]) += RG[g].dx(i);
@@ -735,45 +809,39 @@ PetscErrorCode Assembler::derivativesT(const StepContext &ctx, PetscReal shift, 
         }
       }
     }
-    PetscCall(insert(L, 1.0));
-    if (R >= 0) PetscCall(insert(R, -1.0));
+    PetscCall(insert(L, 1.0, &placeLeft_[plan.start]));
+    if (R >= 0) PetscCall(insert(R, -1.0, &placeRight_[plan.start]));
   }
 
   for (size_t o = 0; o < ownedCells_.size(); ++o) {
     const PetscInt c = ownedCells_[o];
-    const int nqc = (int)seeds.cell.size(), g0 = 2 * nsc + nqc, nvar = g0 + 2 * ng_;
-    const double *u = cellState(U, c), *ud = &Udot[ownedIndex_[c]];
-    seedState(u, nvar, 0, UL);
-    seedState(ud, nvar, nsc, Udad);
-    for (int m = 0; m < qd; ++m) QL[m] = AD(Q_[(size_t)c * qd + m]);
-    for (int e = 0; e < nqc; ++e)
-      QL[seeds.cell[e]] = AD(nvar, 2 * nsc + e, Q_[(size_t)c * qd + seeds.cell[e]]);
-    seedGlobals(nvar, g0, g0 + ng_);
-    phys_.cellResidual(mesh_.cells[c], UL.data(), Udad.data(), QL.data(), GA.data(), GdA.data(), ctx,
+    const int g0 = gC;
+    const double *u = cellState(U, c);
+    setValues(UC, u);
+    setValues(UdC, &Udot[ownedIndex_[c]]);
+    setValues(QC, &Q_[(size_t)c * qd]);
+    phys_.cellResidual(mesh_.cells[c], UC.data(), UdC.data(), QC.data(), GC.data(), GdC.data(), ctx,
                        Fad.data());
-    blk.reset(nc_, ng_);
-    registerStencil(c);
-    blk.zero();
+    resetBlock(cellBlock_[c]);
     for (int r : rows)
       for (int i = 0; i < nsc; ++i) blk.at(r, 0, comps[i]) += Fad[r].dx(i) + shift * Fad[r].dx(nsc + i);
     if (compact) compact_.add(c, c, Fad[cc].dx(cs) + shift * Fad[cc].dx(nsc + cs));
     addGlobalColumns(g0, g0 + ng_);
     chainGradients(c, 2 * nsc, seeds.cell);
-    PetscCall(insert(c, 1.0));
+    PetscCall(insert(c, 1.0, &placeLeft_[cellBlock_[c].start]));
     if (!ng_) continue;
     // this cell's part of the global rows: its own unknowns and the globals
-    const int nv = nsc + ng_;
-    seedState(u, nv, 0, UL);
-    seedGlobals(nv, nsc);
+    setValues(UG, u);
     for (auto &r : RG) r = 0.0;
-    phys_.cellGlobalResidual(mesh_.cells[c], UL.data(), GA.data(), ctx, RG.data());
+    phys_.cellGlobalResidual(mesh_.cells[c], UG.data(), GG.data(), ctx, RG.data());
     for (int g = 0; g < ng_; ++g) {
       for (int i = 0; i < nsc; ++i) globalRowAt(o, g, c, comps[i]) += RG[g].dx(i);
       for (int l = 0; l < ng_ && seeds.globals; ++l) globalGlobal[g * ng_ + l] += RG[g].dx(nsc + l);
     }
   }
   if (ng_ > 0 && gOwned_ >= 0 && seeds.globals) { // the globals' own part of their rows, once
-    seedGlobals(2 * ng_, 0, ng_);
+    std::vector<AD> GA, GdA;
+    seedGlobals(2 * ng_, 0, ng_, GA, GdA);
     for (auto &r : RG) r = 0.0;
     phys_.globalResidual(GA.data(), GdA.data(), ctx, RG.data());
     for (int g = 0; g < ng_; ++g)
@@ -784,8 +852,9 @@ PetscErrorCode Assembler::derivativesT(const StepContext &ctx, PetscReal shift, 
     // The gauge row replaces the pinned component's equation.
     const int ip = phys_.pinnedComponent();
     const double *u = cellState(U, pinCell_);
-    for (int k = 0; k < nc_; ++k) UL[k] = AD(nc_, k, u[k]);
-    phys_.pinResidual(mesh_.cells[pinCell_], UL.data(), ctx, Fad.data());
+    std::vector<AD> UP(nc_);
+    for (int k = 0; k < nc_; ++k) UP[k] = AD(nc_, k, u[k]);
+    phys_.pinResidual(mesh_.cells[pinCell_], UP.data(), ctx, Fad.data());
     const size_t width = stencil_[pinCell_].size() * nc_, p = stencilPosition(pinCell_, pinCell_);
     double *row = &rows_[rowOffset_[pinCell_] + ip * width];
     std::fill(row, row + width, 0.0);
@@ -818,6 +887,40 @@ struct MatrixPattern {
 };
 const char *kPatternKey = "holdfast_pattern";
 } // namespace
+
+void Assembler::buildBlockPlans() {
+  blockCells_.clear();
+  placeLeft_.clear();
+  placeRight_.clear();
+  // cells: the block's, from a (a face's left cell or a cell) and b (a face's right cell, or -1), each
+  // once; left, right: the cells whose stencils the places are in (-1 or not owned: none)
+  auto plan = [&](PetscInt a, PetscInt b, PetscInt left, PetscInt right) {
+    BlockPlan p{blockCells_.size(), 0};
+    for (PetscInt c : {a, b}) {
+      if (c < 0) continue;
+      for (size_t s = 0; s <= neighbours_[c].size(); ++s) {
+        const PetscInt x = s ? neighbours_[c][s - 1] : c;
+        if (std::find(blockCells_.begin() + p.start, blockCells_.end(), x) == blockCells_.end())
+          blockCells_.push_back(x);
+      }
+    }
+    p.count = blockCells_.size() - p.start;
+    const bool l = left >= 0 && ownedIndex_[left] >= 0, r = right >= 0 && ownedIndex_[right] >= 0;
+    for (size_t k = p.start; k < blockCells_.size(); ++k) {
+      placeLeft_.push_back(l ? (uint32_t)stencilPosition(left, blockCells_[k]) : 0);
+      placeRight_.push_back(r ? (uint32_t)stencilPosition(right, blockCells_[k]) : 0);
+    }
+    return p;
+  };
+  faceBlock_.assign(mesh_.faces.size(), {});
+  for (size_t fi = 0; fi < mesh_.faces.size(); ++fi) {
+    const FaceGeom &f = mesh_.faces[fi];
+    const bool ownL = ownedIndex_[f.left] >= 0, ownR = f.right >= 0 && ownedIndex_[f.right] >= 0;
+    if (ownL || ownR) faceBlock_[fi] = plan(f.left, f.right, f.left, f.right);
+  }
+  cellBlock_.assign(mesh_.numCells, {});
+  for (PetscInt c : ownedCells_) cellBlock_[c] = plan(c, -1, c, -1);
+}
 
 size_t Assembler::stencilPosition(PetscInt c, PetscInt s) const {
   const std::vector<PetscInt> &st = stencil_[c];
