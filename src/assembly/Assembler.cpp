@@ -485,20 +485,20 @@ PetscErrorCode Assembler::jacobian(const StepContext &ctx, PetscReal shift, cons
   }
   if (!J && !P && (split_ || !followers)) return 0;
   // A serial matrix of the whole exact stencil holds the row blocks in its own value array, in their order:
-  // the pass writes there, and the row blocks are never allocated.
+  // the pass writes there, and the row blocks are never allocated. P is then summed from J's values.
   bool inPlace = false;
-  if (J && !P && !followers && !split_) PetscCall(holdsRowBlocks(J, &inPlace));
+  if (J && !followers && !split_) PetscCall(holdsRowBlocks(J, &inPlace));
   if (inPlace)
     PetscCall(MatSeqAIJGetArray(J, &rows_));
   else
     rows_ = rowStorage();
   PetscCall(derivativesOf(split_ ? Part::Leaders : Part::All, ctx, shift, U, Udot));
   PetscCall(PetscLogEventBegin(kInsert, 0, 0, 0, 0));
-  if (inPlace) PetscCall(MatSeqAIJRestoreArray(J, &rows_));
   if (!split_ && followers) PetscCall(assemble(followers));
   if (split_) holdFollowerRows();
   if (J && !inPlace) PetscCall(assemble(J));
   if (P) PetscCall(assemble(P)); // its pattern sums the rest
+  if (inPlace) PetscCall(MatSeqAIJRestoreArray(J, &rows_));
   if (compactMatrix_) PetscCall(compact_.assemble(compactMatrix_));
   PetscCall(PetscLogEventEnd(kInsert, 0, 0, 0, 0));
   return 0;
