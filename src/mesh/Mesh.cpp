@@ -222,14 +222,18 @@ PetscErrorCode CreateMesh(MPI_Comm comm, Mesh *mesh) {
   PetscBool simplexSet;
   PetscCall(PetscOptionsHasName(NULL, NULL, "-dm_plex_simplex", &simplexSet));
   if (!simplexSet && !fromFile) PetscCall(PetscOptionsSetValue(NULL, "-dm_plex_simplex", "0"));
+  // METIS by default: its partitions are the same in every run, and on two ranks the collapse and the cavity
+  // scale at 1.03-1.08 and 0.92 with them, against 0.76 and 0.81 with PTScotch, whose partitions also vary
+  // from run to run (docs/speed.md). A -petscpartitioner_type of the user's selects PETSc's.
   const char *partitioners[] = {"petsc", "metis"};
-  PetscInt partitioner = 0;
+  PetscBool petscType;
+  PetscCall(PetscOptionsHasName(NULL, NULL, "-petscpartitioner_type", &petscType));
+  PetscInt partitioner = petscType ? 0 : 1;
   PetscOptionsBegin(comm, NULL, "Mesh partitioning", "holdfast");
-  PetscCall(
-      PetscOptionsEList("-holdfast_partitioner",
-                        "petsc: PETSc's -petscpartitioner_type (PTScotch by default); metis: METIS k-way on "
-                        "the cell graph",
-                        NULL, partitioners, 2, partitioners[partitioner], &partitioner, NULL));
+  PetscCall(PetscOptionsEList("-holdfast_partitioner",
+                              "metis: METIS k-way on the cell graph (the default); petsc: PETSc's "
+                              "-petscpartitioner_type (PTScotch by default; the default when that is given)",
+                              NULL, partitioners, 2, partitioners[partitioner], &partitioner, NULL));
   PetscOptionsEnd();
   // Distributed below, keeping the migration SF: it numbers each cell as in the serial mesh, whatever the
   // partition, which a checkpoint needs to be read on another number of ranks.
