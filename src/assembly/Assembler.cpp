@@ -63,8 +63,8 @@ struct Block {
 };
 
 // rows (NC of them, width apart) += sign * block (NC x count * NC), the block's cell s at place[s] of the
-// rows. The number of components known at compile time lets the compiler unroll and vectorise the loops
-// (NC = 0: any number, nc).
+// rows. The number of components known at compile time lets the compiler unroll the loops (NC = 0: any
+// number, nc).
 template <int NC>
 void AddBlockT(int nc, double *rows, size_t width, const double *block, size_t count, const uint32_t *place,
                double sign) {
@@ -82,26 +82,10 @@ void AddBlockT(int nc, double *rows, size_t width, const double *block, size_t c
 
 void AddBlock(int nc, double *rows, size_t width, const double *block, size_t count, const uint32_t *place,
               double sign) {
-  switch (nc) {
-  case 1:
-    return AddBlockT<1>(nc, rows, width, block, count, place, sign);
-  case 2:
-    return AddBlockT<2>(nc, rows, width, block, count, place, sign);
-  case 3:
-    return AddBlockT<3>(nc, rows, width, block, count, place, sign);
-  case 4:
-    return AddBlockT<4>(nc, rows, width, block, count, place, sign);
-  case 5:
-    return AddBlockT<5>(nc, rows, width, block, count, place, sign);
-  case 6:
-    return AddBlockT<6>(nc, rows, width, block, count, place, sign);
-  case 7:
-    return AddBlockT<7>(nc, rows, width, block, count, place, sign);
-  case 8:
-    return AddBlockT<8>(nc, rows, width, block, count, place, sign);
-  default:
-    return AddBlockT<0>(nc, rows, width, block, count, place, sign);
-  }
+  using Add = void (*)(int, double *, size_t, const double *, size_t, const uint32_t *, double);
+  static constexpr Add kAdd[] = {AddBlockT<0>, AddBlockT<1>, AddBlockT<2>, AddBlockT<3>, AddBlockT<4>,
+                                 AddBlockT<5>, AddBlockT<6>, AddBlockT<7>, AddBlockT<8>};
+  kAdd[nc < 9 ? nc : 0](nc, rows, width, block, count, place, sign);
 }
 
 // -log_view events: where the Jacobian's time goes.
