@@ -106,6 +106,7 @@ private:
              std::vector<PetscInt> *columns) const;
   PetscErrorCode addGlobalRows(Mat M, Part part); // this rank's parts of the global rows, added
   PetscErrorCode assemble(Mat M);                 // rows_ written into M by the pattern createMatrix gave it
+  PetscErrorCode sumRingInPlace(Mat M);           // assemble's way for a serial one-ring matrix
   double *rowStorage();                           // rowBlock_, allocated
   // Does M, a serial matrix of the whole exact stencil without globals, hold the row blocks as its values?
   PetscErrorCode holdsRowBlocks(Mat M, bool *yes) const;

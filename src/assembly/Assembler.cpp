@@ -1018,6 +1018,10 @@ PetscErrorCode Assembler::assemble(Mat M) {
   // A cell's row in the row blocks is the matrix's row where the matrix holds every entry of the exact
   // stencil.
   const bool whole = pattern->stencil == Stencil::Exact && pattern->part == Part::All && ng_ == 0;
+  PetscBool seq;
+  PetscCall(PetscObjectTypeCompare((PetscObject)M, MATSEQAIJ, &seq));
+  if (seq && pattern->stencil == Stencil::OneRing && pattern->part == Part::All && ng_ == 0 && rows_)
+    return sumRingInPlace(M);
   if (ng_) PetscCall(MatZeroEntries(M)); // the global rows are sums over the ranks
   std::vector<PetscScalar> values;
   for (size_t o = 0; o < ownedCells_.size(); ++o) {
@@ -1039,6 +1043,34 @@ PetscErrorCode Assembler::assemble(Mat M) {
   }
   PetscCall(MatAssemblyBegin(M, MAT_FINAL_ASSEMBLY));
   PetscCall(MatAssemblyEnd(M, MAT_FINAL_ASSEMBLY));
+  return 0;
+}
+
+// A serial one-ring matrix of every component without globals: each row is its cell's ring in the order of
+// global numbers, every component of each (as createMatrix checked), so the row blocks are summed straight
+// into its values, where rowOf would gather each row first.
+PetscErrorCode Assembler::sumRingInPlace(Mat M) {
+  PetscInt n;
+  const PetscInt *ia, *ja;
+  PetscBool done;
+  PetscScalar *a;
+  PetscCall(MatGetRowIJ(M, 0, PETSC_FALSE, PETSC_FALSE, &n, &ia, &ja, &done));
+  PetscCheck(done, PETSC_COMM_SELF, PETSC_ERR_PLIB, "The one-ring matrix gives no row structure");
+  PetscCall(MatSeqAIJGetArray(M, &a));
+  for (size_t o = 0; o < ownedCells_.size(); ++o) {
+    const PetscInt c = ownedCells_[o];
+    const size_t width = stencil_[c].size() * nc_, ringWidth = ringCells_[o].size() * nc_;
+    const std::vector<int> &into = ringPosition_[o];
+    for (int r = 0; r < nc_; ++r) {
+      double *row = a + ia[globalDof_[localIndex_[c] + r]];
+      const double *source = &rows_[rowOffset_[c] + r * width];
+      std::fill(row, row + ringWidth, 0.0);
+      for (size_t p = 0; p < into.size(); ++p)
+        for (int j = 0; j < nc_; ++j) row[into[p] * nc_ + j] += source[p * nc_ + j];
+    }
+  }
+  PetscCall(MatSeqAIJRestoreArray(M, &a));
+  PetscCall(MatRestoreRowIJ(M, 0, PETSC_FALSE, PETSC_FALSE, &n, &ia, &ja, &done));
   return 0;
 }
 
