@@ -734,7 +734,6 @@ PetscErrorCode Assembler::derivativesT(const StepContext &ctx, PetscReal shift, 
     if (!ownL && !ownR) continue;
     const BlockPlan &plan = faceBlock_[fi];
     if (R >= 0) {
-      const int g0 = gI;
       setValues(UL, cellState(U, L));
       setValues(UR, cellState(U, R));
       setValues(QL, &Q_[(size_t)L * qd]);
@@ -755,11 +754,10 @@ PetscErrorCode Assembler::derivativesT(const StepContext &ctx, PetscReal shift, 
         compact_.add(R, L, -dL);
         compact_.add(R, R, -dR);
       }
-      addGlobalColumns(g0);
+      addGlobalColumns(gI);
       chainGradients(L, 2 * nsc, seeds.flux);
       chainGradients(R, 2 * nsc + nq, seeds.flux);
     } else {
-      const int g0 = gB;
       setValues(UB, cellState(U, L));
       setValues(QB, &Q_[(size_t)L * qd]);
       phys_.boundaryFlux(f, mesh_.cells[L], UB.data(), QB.data(), GB.data(), ctx, Fad.data());
@@ -767,7 +765,7 @@ PetscErrorCode Assembler::derivativesT(const StepContext &ctx, PetscReal shift, 
       for (int r : rows)
         for (int i = 0; i < nsc; ++i) blk.at(r, 0, comps[i]) += Fad[r].dx(i);
       if (compact) compact_.add(L, L, Fad[cc].dx(cs));
-      addGlobalColumns(g0);
+      addGlobalColumns(gB);
       chainGradients(L, nsc, seeds.flux);
       if (ng_ > 0 && ownL) {
         // This face's part of the global rows, seeded as its flux: its cell's unknowns, the gradients the
@@ -777,7 +775,7 @@ PetscErrorCode Assembler::derivativesT(const StepContext &ctx, PetscReal shift, 
         const size_t o = ownedOrder_[L];
         for (int g = 0; g < ng_; ++g) {
           for (int i = 0; i < nsc; ++i) globalRowAt(o, g, L, comps[i]) += RG[g].dx(i);
-          for (int l = 0; l < ng_ && seeds.globals; ++l) globalGlobal[g * ng_ + l] += RG[g].dx(g0 + l);
+          for (int l = 0; l < ng_ && seeds.globals; ++l) globalGlobal[g * ng_ + l] += RG[g].dx(gB + l);
           for (int e = 0; e < nq; ++e) {
             const double a = RG[g].dx(nsc + e);
             if (a == 0.0) continue;
@@ -799,7 +797,6 @@ PetscErrorCode Assembler::derivativesT(const StepContext &ctx, PetscReal shift, 
 
   for (size_t o = 0; o < ownedCells_.size(); ++o) {
     const PetscInt c = ownedCells_[o];
-    const int g0 = gC;
     const double *u = cellState(U, c);
     setValues(UC, u);
     setValues(UdC, &Udot[ownedIndex_[c]]);
@@ -810,7 +807,7 @@ PetscErrorCode Assembler::derivativesT(const StepContext &ctx, PetscReal shift, 
     for (int r : rows)
       for (int i = 0; i < nsc; ++i) blk.at(r, 0, comps[i]) += Fad[r].dx(i) + shift * Fad[r].dx(nsc + i);
     if (compact) compact_.add(c, c, Fad[cc].dx(cs) + shift * Fad[cc].dx(nsc + cs));
-    addGlobalColumns(g0, g0 + ng_);
+    addGlobalColumns(gC, gC + ng_);
     chainGradients(c, 2 * nsc, seeds.cell);
     PetscCall(insert(c, 1.0, &placeLeft_[cellBlock_[c].start]));
     if (!ng_) continue;
