@@ -97,13 +97,16 @@ PetscErrorCode SetSolverDefaults(const Layout &layout, bool stepOperator) {
   // and their extraction cost about half, for a few more Krylov iterations and the same Newton iterations.
   // Those scenes' steps keep to a Courant number of about 1, where the mass matrix outweighs the second
   // ring's convection. The near-steady cavity's steps of Courant number ~100 need that ring: there the
-  // one-ring blocks take 5-9 times the Krylov iterations (docs/speed.md). SIMPLE's blocks stay exact.
+  // one-ring blocks take 5-9 times the Krylov iterations (docs/speed.md). SIMPLE takes its blocks from the
+  // preconditioning matrix, so under it the matrix stays exact. (PETSc reads both choices in any case.)
   char schurPre[32] = "", driver[32] = "";
   PetscCall(PetscOptionsGetString(NULL, NULL, (pre + "pc_fieldsplit_schur_precondition").c_str(), schurPre,
                                   sizeof(schurPre), NULL));
   PetscCall(PetscOptionsGetString(NULL, NULL, "-holdfast_driver", driver, sizeof(driver), NULL));
-  if (grouped && std::string(schurPre) == "user" && std::string(driver) != "simple")
-    PetscCall(SetDefault("-holdfast_pc_stencil", "one-ring"));
+  PetscBool user, simple;
+  PetscCall(PetscStrcasecmp(schurPre, "user", &user));
+  PetscCall(PetscStrcasecmp(driver, "simple", &simple));
+  if (grouped && user && !simple) PetscCall(SetDefault("-holdfast_pc_stencil", "one-ring"));
   if (grouped) {
     PetscCall(SetDefault((pre + "pc_fieldsplit_0_fields").c_str(), others.c_str()));
     PetscCall(SetDefault((pre + "pc_fieldsplit_1_fields").c_str(), std::to_string(ip).c_str()));

@@ -39,6 +39,8 @@ TEST(SolverDefaults, FreeSurfaceTakesTheOneRingBlocksUnderTheCompactSchurBlock) 
   EXPECT_EQ(After(Flow(false), true, "", schur), "user");
   EXPECT_EQ(After(Flow(false), true, "", stencil), "(unset)"); // the cavity's large steps need the ring
   EXPECT_EQ(After(Flow(true), true, "-holdfast_driver simple", stencil), "(unset)");
+  EXPECT_EQ(After(Flow(true), true, "-holdfast_driver SIMPLE", stencil), "(unset)"); // as PETSc reads it
+  EXPECT_EQ(After(Flow(true), true, "-pc_fieldsplit_schur_precondition USER", stencil), "one-ring");
   EXPECT_EQ(After(Flow(true, true), true, "", schur), "selfp");
   EXPECT_EQ(After(Flow(true, true), true, "", stencil), "(unset)");
   EXPECT_EQ(After(Flow(true), false, "", schur), "selfp"); // IDA
