@@ -6,6 +6,7 @@
 #include "holdfast/FieldSets.hpp"
 #include "holdfast/Mesh.hpp"
 #include "holdfast/Physics.hpp"
+#include "holdfast/PreconditionerReuse.hpp"
 #include "holdfast/SecondOrderBackward.hpp"
 #include "holdfast/SimpleSolver.hpp"
 #include "holdfast/StepHistory.hpp"
@@ -122,6 +123,7 @@ private:
   Checkpoint checkpoint_;
   StepHistory history_;                  // the last two accepted states (predictor, BDF2, checkpoints)
   StepPredictor predictor_;              // the first Newton iterate of a step (-holdfast_predictor)
+  PreconditionerReuse pcReuse_;          // -holdfast_pc_reuse_its
   SecondOrderBackward bdf2_;             // -holdfast_integrator bdf2
   std::vector<std::string> checkpoints_; // written by this run, oldest first (the last two are kept)
   std::string lastCheckpoint_;

@@ -411,7 +411,7 @@ PetscErrorCode Simulation::setUpSolver() {
   PetscCall(SetSolverDefaults(physics_->layout(), !opt_.ida));
   const char *drivers[] = {"monolithic", "simple"}, *predictors[] = {"none", "linear"},
              *couplings[] = {"monolithic", "partitioned"};
-  PetscInt driver = 0, predictor = 1, coupling = 0, stall = 0;
+  PetscInt driver = 0, predictor = 1, coupling = 0, stall = 0, reuseIts = 0;
   PetscReal relaxation = 0.025;
   PetscOptionsBegin(comm_, NULL, "Driver", "holdfast");
   PetscCall(PetscOptionsEList("-holdfast_driver",
@@ -437,6 +437,12 @@ PetscErrorCode Simulation::setUpSolver() {
                       "has not halved over this many iterations fails (DIVERGED_LOCAL_MIN) and its step is "
                       "retried smaller; 0 for never [-]",
                       NULL, stall, &stall, NULL));
+  PetscCall(PetscOptionsInt("-holdfast_pc_reuse_its",
+                            "Monolithic Newton: keep the preconditioner (an LU's factors) across Newton "
+                            "iterations and steps until a Krylov solve on it needs this many iterations, "
+                            "then rebuild it; 0 rebuilds at every Jacobian (or as -snes_lag_preconditioner "
+                            "says) [-]",
+                            NULL, reuseIts, &reuseIts, NULL));
   PetscOptionsEnd();
   PetscCheck(stall >= 0, comm_, PETSC_ERR_ARG_OUTOFRANGE,
              "-holdfast_stall_iterations must not be negative, got %" PetscInt_FMT, stall);
@@ -498,6 +504,13 @@ PetscErrorCode Simulation::setUpSolver() {
     }
     if (partitioned || !vi)
       PetscCall(SNESLineSearchSetPreCheck(ls, partitioned ? PartitionedStep : ProjectIntoBounds, this));
+  }
+  PetscCheck(reuseIts == 0 || (driver == 0 && !opt_.ida), comm_, PETSC_ERR_SUP,
+             "-holdfast_pc_reuse_its: for the monolithic driver with PETSc TS");
+  if (reuseIts > 0) {
+    SNES snes;
+    PetscCall(TSGetSNES(ts_, &snes));
+    PetscCall(pcReuse_.setUp(snes, reuseIts));
   }
   // Where Newton's unknown is the state at the end of the step; BDF2 extrapolates its own history, and
   // TSTHETA's midpoint form solves for the state inside the step.
@@ -668,6 +681,7 @@ PetscErrorCode Simulation::IJacobian(TS ts, PetscReal t, Vec U, Vec Udot, PetscR
   PetscReal stepLength = 1;
   PetscCall(SNESGetLineSearch(snes, &ls));
   if (it > 0) PetscCall(SNESLineSearchGetLambda(ls, &stepLength));
+  if (sim->pcReuse_.active()) PetscCall(sim->pcReuse_.beforeJacobian(snes, it));
   Vec rate = Udot;
   if (sim->bdf2_.active()) {
     PetscCall(sim->bdf2_.rate(dt, Udot, &rate));
@@ -804,6 +818,7 @@ PetscErrorCode Simulation::PostStep(TS ts) {
   PetscCall(TSGetTime(ts, &t));
   PetscCall(TSGetPrevTime(ts, &tPrev));
   PetscCall(sim->history_.accept(U, t - tPrev));
+  sim->pcReuse_.stepAccepted();
   PetscCall(NextStep(ts, sim));
   TSConvergedReason reason;
   PetscCall(TSGetConvergedReason(ts, &reason));
