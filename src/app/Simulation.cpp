@@ -507,7 +507,7 @@ PetscErrorCode Simulation::setUpSolver() {
   }
   PetscCheck(reuseIts == 0 || (driver == 0 && !opt_.ida), comm_, PETSC_ERR_SUP,
              "-holdfast_pc_reuse_its: for the monolithic driver with PETSc TS");
-  if (reuseIts > 0) {
+  if (reuseIts != 0) { // setUp refuses a negative count
     SNES snes;
     PetscCall(TSGetSNES(ts_, &snes));
     PetscCall(pcReuse_.setUp(snes, reuseIts));

@@ -120,6 +120,12 @@ bad = [
                                          "0.5"], r"-snes_linesearch_l2refine_share must lie in \[0, 0.5\)"),
     ("a negative stall window", ["-holdfast_stall_iterations", "-1"],
      r"-holdfast_stall_iterations must not be negative"),
+    ("a negative count of kept preconditioner solves", ["-holdfast_pc_reuse_its", "-1"],
+     r"-holdfast_pc_reuse_its must not be negative"),
+    ("kept factors under a direct solve", ["-holdfast_pc_reuse_its", "5", "-ksp_type", "preonly"],
+     r"-holdfast_pc_reuse_its needs a Krylov method"),
+    ("kept factors under SIMPLE", ["-holdfast_pc_reuse_its", "5", "-holdfast_driver", "simple"],
+     r"-holdfast_pc_reuse_its: for the monolithic driver with PETSc TS"),
     ("an unknown Courant measure", ["-holdfast_cfl_measure", "fluxes"],
      r"Unknown option fluxes for -holdfast_cfl_measure. Available options: speed flux"),
 ]
