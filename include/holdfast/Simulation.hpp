@@ -24,6 +24,7 @@ struct RunOptions {
   double timeStepMax = 0; // [s], 0: no limit
   double cflMax = 0;      // Courant cap of the adaptive step, 0: fixed step
   CourantMeasure courantMeasure = CourantMeasure::Speed;
+  PetscInt newtonTarget = 0; // Newton iterations a step aims at (NewtonStepLimit), 0: none
   PetscInt maxSteps = 1000000;
   double outputInterval = 0; // simulated time between snapshots [s], 0: first and last only
   std::string outputDir = "out/run";

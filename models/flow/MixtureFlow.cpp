@@ -162,6 +162,13 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
     PetscCall(PetscOptionsReal("-vof_interpolation_reference_size",
                                "Scale N with the cell size, N dx/dx_ref (3.54); 0: N as given [m]", NULL,
                                dxRef, &dxRef, NULL));
+    PetscCall(PetscOptionsReal(
+        "-vof_courant_fraction_min",
+        ("Cells with less " + m->phase_ +
+         " than this set no Courant step (-holdfast_cfl_max), so that a dilute film running ahead of the "
+         "front does not hold the step back; 0: every cell [-]")
+            .c_str(),
+        NULL, m->courantFractionMin_, &m->courantFractionMin_, NULL));
   }
   if (granular) {
     PetscCall(PetscOptionsReal("-granular_density", "Density of the soil [kg/m^3]", NULL, mix.densityHeavy,
@@ -202,6 +209,8 @@ PetscErrorCode MixtureFlow::create(MPI_Comm comm, const Mesh &mesh, Kind kind,
              "-vof_interpolation_steepness must be positive");
   PetscCheck(std::fabs(mix.interpolation.shift) < 0.5, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-vof_interpolation_shift must lie in (-0.5, 0.5), got %g", mix.interpolation.shift);
+  PetscCheck(m->courantFractionMin_ >= 0 && m->courantFractionMin_ < 1, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-vof_courant_fraction_min must lie in [0, 1)");
   PetscCheck(dxRef >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-vof_interpolation_reference_size must be >= 0 [m]");
   if (dxRef > 0) { // (3.54) with the mesh's smallest cell size
@@ -418,6 +427,7 @@ bool MixtureFlow::exactSolution(const double *x, double t, double *U) const {
 }
 
 bool MixtureFlow::transportVelocity(const CellGeom &cell, const double *U, double *v) const {
+  if (ic_ >= 0 && U[ic_] < courantFractionMin_) return false;
   const double pore = porous_.active() ? porous_.toInterstitial(porous_.at(cell).porosity) : 1.0;
   for (int k = 0; k < dim_; ++k) v[k] = pore * U[k];
   return true;

@@ -141,6 +141,8 @@ private:
   double floor_ = 0;           // lowest height along gravity, for the surge-front monitor [m]
   double icLevel_ = -1e300;    // heavy phase below this height (-ic_<phase>_level) [m]
   std::vector<double> icHeap_; // h_max, s, x_c of a heap (6.12), or empty
+  // Cells with less of the heavy phase set no Courant step (-vof_courant_fraction_min) [-]
+  double courantFractionMin_ = 0;
   // Monitors beyond the flow's own, for a hold (a rolling frame, or a soil with its displacement): their
   // places in monitors(), -1 when absent.
   struct HoldMonitors {

@@ -1,6 +1,7 @@
 #include "holdfast/Simulation.hpp"
 #include "holdfast/CompactSchurPreconditioner.hpp"
 #include "holdfast/DivergenceTest.hpp"
+#include "holdfast/NewtonStepLimit.hpp"
 #include "holdfast/Output.hpp"
 #include "holdfast/StabilisedLeastSquaresCommutator.hpp"
 #include "holdfast/RefiningSecantLineSearch.hpp"
@@ -65,6 +66,13 @@ PetscErrorCode Simulation::setUp(MPI_Comm comm) {
                               "and OpenFOAM's (on a square cell half the speed measure for a velocity along "
                               "an axis)",
                               NULL, measures, 2, measures[measure], &measure, NULL));
+  PetscCall(
+      PetscOptionsInt("-holdfast_newton_target",
+                      "Newton iterations a step aims at: after a step that took more, the next is cut "
+                      "by target / iterations (at most to half), so that it stays clear of the step at "
+                      "which Newton fails; at or under it the Courant or fixed-step rule sets the step; "
+                      "0: no limit [-]",
+                      NULL, opt_.newtonTarget, &opt_.newtonTarget, NULL));
   PetscCall(PetscOptionsInt("-holdfast_steps_max", "Largest number of time steps", NULL, opt_.maxSteps,
                             &opt_.maxSteps, NULL));
   PetscCall(PetscOptionsReal("-holdfast_output_interval",
@@ -105,6 +113,10 @@ PetscErrorCode Simulation::setUp(MPI_Comm comm) {
   opt_.courantMeasure = (CourantMeasure)measure;
   opt_.bdf2 = integrator == 1;
   opt_.ida = integrator == 2;
+  PetscCheck(opt_.newtonTarget >= 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-holdfast_newton_target must not be negative, got %" PetscInt_FMT, opt_.newtonTarget);
+  PetscCheck(opt_.newtonTarget == 0 || !opt_.ida, comm, PETSC_ERR_ARG_INCOMP,
+             "-holdfast_newton_target sets TS's step; IDA chooses its own (-ida_rtol, -ida_atol)");
   PetscCheck(opt_.idaRtol > 0 && opt_.idaAtol > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-ida_rtol and -ida_atol must be positive");
   opt_.outputDir = dir;
@@ -505,6 +517,17 @@ PetscErrorCode Simulation::setUpSolver() {
     if (partitioned || !vi)
       PetscCall(SNESLineSearchSetPreCheck(ls, partitioned ? PartitionedStep : ProjectIntoBounds, this));
   }
+  PetscCheck(opt_.newtonTarget == 0 || driver == 0, comm_, PETSC_ERR_SUP,
+             "-holdfast_newton_target: for the monolithic driver (Newton's iterations)");
+  {
+    TSAdapt adapt;
+    TSAdaptType adaptType;
+    PetscCall(TSGetAdapt(ts_, &adapt));
+    PetscCall(TSAdaptGetType(adapt, &adaptType));
+    PetscCheck(opt_.newtonTarget == 0 || std::string(adaptType) == TSADAPTNONE, comm_, PETSC_ERR_ARG_INCOMP,
+               "-holdfast_newton_target limits the Courant or fixed step; -ts_adapt_type %s sets its own",
+               adaptType);
+  }
   PetscCheck(reuseIts == 0 || (driver == 0 && !opt_.ida), comm_, PETSC_ERR_SUP,
              "-holdfast_pc_reuse_its: for the monolithic driver with PETSc TS");
   if (reuseIts != 0) { // setUp refuses a negative count
@@ -860,10 +883,15 @@ PetscErrorCode Simulation::NextStep(TS ts, Simulation *sim) {
     PetscCall(TSSetTimeStep(ts, std::min(next, remaining)));
     return 0;
   }
+  SNES snes;
+  PetscInt newton;
+  PetscCall(TSGetSNES(ts, &snes));
+  PetscCall(SNESGetIterationNumber(snes, &newton)); // of the step's accepted solve
+  const double newtonLimit = dt * NewtonStepLimit(sim->opt_.newtonTarget, newton);
   if (sim->opt_.cflMax <= 0) {
     // Fixed step: after a rejected step (TS retries at a quarter), grow back to the requested step by 20 % a
     // step.
-    sim->plannedStep_ = std::min(sim->opt_.timeStep, 1.2 * dt);
+    sim->plannedStep_ = std::min({sim->opt_.timeStep, 1.2 * dt, newtonLimit});
     PetscCall(TSSetTimeStep(ts, std::min(remaining, sim->plannedStep_)));
     return 0;
   }
@@ -884,8 +912,8 @@ PetscErrorCode Simulation::NextStep(TS ts, Simulation *sim) {
   PetscCallMPI(MPI_Allreduce(&cfl, &gcfl, 1, MPI_DOUBLE, MPI_MAX, sim->comm_));
   double next = dt * std::min(1.2, gcfl > 0 ? sim->opt_.cflMax / gcfl : 1.2);
   if (sim->opt_.timeStepMax > 0) next = std::min(next, sim->opt_.timeStepMax);
-  sim->plannedStep_ = next;
-  PetscCall(TSSetTimeStep(ts, std::min(next, remaining)));
+  sim->plannedStep_ = std::min(next, newtonLimit);
+  PetscCall(TSSetTimeStep(ts, std::min(sim->plannedStep_, remaining)));
   return 0;
 }
 

@@ -126,6 +126,13 @@ bad = [
      r"-holdfast_pc_reuse_its needs a Krylov method"),
     ("kept factors under SIMPLE", ["-holdfast_pc_reuse_its", "5", "-holdfast_driver", "simple"],
      r"-holdfast_pc_reuse_its: for the monolithic driver with PETSc TS"),
+    ("a Courant fraction of one", ["-holdfast_physics", "granular", "-vof_courant_fraction_min", "1"],
+     r"-vof_courant_fraction_min must lie in \[0, 1\)"),
+    ("a negative Newton target", ["-holdfast_newton_target", "-2"], r"-holdfast_newton_target must not be negative"),
+    ("a Newton target under SIMPLE", ["-holdfast_newton_target", "5", "-holdfast_driver", "simple"],
+     r"-holdfast_newton_target: for the monolithic driver"),
+    ("a Newton target under error control", ["-holdfast_newton_target", "5", "-ts_adapt_type", "basic"],
+     r"-ts_adapt_type basic sets its own"),
     ("an unknown Courant measure", ["-holdfast_cfl_measure", "fluxes"],
      r"Unknown option fluxes for -holdfast_cfl_measure. Available options: speed flux"),
 ]
@@ -135,6 +142,18 @@ for name, args, pattern in bad:
     check(f"bad input, {name}: non-zero exit, clear message, no output",
           code != 0 and re.search(pattern, text, re.S) is not None and not os.path.exists(os.path.join(work, out)),
           text)
+
+# -holdfast_newton_target 2 on the cavity's fixed step of 1 s (4 Newton iterations from rest): after a step of n
+# > 2 iterations the next is at most max(1/2, 2/n) of it, after one of n <= 2 it grows back by 20 % a step
+# (to the 6 digits of series.csv).
+code, text = run(cavity + "-holdfast_dt 1 -holdfast_time_end 6 -holdfast_newton_target 2".split(), "newton_target")
+rows = [r.split(",") for r in open(os.path.join(work, "newton_target", "series.csv")).read().split()[1:]] \
+    if code == 0 else []
+steps = [(float(r[2]), int(r[3])) for r in rows[1:]]  # (dt, Newton iterations) of each step
+cut = [(a, b) for a, b in zip(steps, steps[1:]) if a[1] > 2]
+check("-holdfast_newton_target cuts the step after a solve above the target by target / iterations",
+      code == 0 and len(cut) >= 2 and all(b[0] <= a[0] * max(0.5, 2 / a[1]) * (1 + 1e-5) for a, b in cut)
+      and all(b[0] <= 1.2 * a[0] * (1 + 1e-5) for a, b in zip(steps, steps[1:]) if a[1] <= 2), text + str(steps))
 
 code, text = run(cavity + "-holdfast_dt 0.1 -holdfast_time_end 0.2 -pc_type lu -flow_viscosty 0.02".split())
 check("an option nobody reads (a typo) is named in a warning after the first step",

@@ -85,6 +85,39 @@ TEST(Granular, BuiCollapseAtTenTimesTheThesisStep) {
   EXPECT_LT(front, 0.2 + 2 * std::sqrt(9.81 * 0.1) * 0.1);
 }
 
+TEST(Granular, CourantStepLeavesOutTheDiluteFilm) {
+  // The Bui collapse at Courant 1 with -vof_courant_fraction_min 0.05: the step planned after step 60 is the
+  // one at which the fastest cell holding 5 % soil or more has Courant number 1, while the film of less
+  // soil running ahead of the toe (and the air) would have held it back.
+  const std::string out = "out/test_granular_courant_film";
+  auto sim = test::Scene("-options_file " HOLDFAST_SOURCE_DIR "/cases/granular-collapse/scene.opts "
+                         "-dm_plex_box_faces 30,10 -holdfast_dt 1e-3 -holdfast_cfl_max 1 "
+                         "-vof_courant_fraction_min 0.05 -holdfast_steps_max 60 -holdfast_output " +
+                         out);
+  PetscReal next;
+  ASSERT_EQ(TSGetTimeStep(sim->ts(), &next), 0);
+  const Mesh &mesh = sim->mesh();
+  const int ic = test::FieldOffset(*sim, "soil"), iv = test::FieldOffset(*sim, "velocity");
+  double local[2] = {0, 0}, courant[2]; // the largest Courant number of the soil's cells, and of all cells
+  const PetscScalar *u;
+  VecGetArrayRead(sim->solution(), &u);
+  for (PetscInt c = 0; c < mesh.numCells; ++c) {
+    const PetscInt o = sim->assembler().ownedIndex(c);
+    if (o < 0) continue;
+    const double co = CellCourant(CourantMeasure::Speed, mesh, c, &u[o + iv], next);
+    if (u[o + ic] >= 0.05) local[0] = std::max(local[0], co);
+    local[1] = std::max(local[1], co);
+  }
+  VecRestoreArrayRead(sim->solution(), &u);
+  MPI_Allreduce(local, courant, 2, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
+  PetscPrintf(PETSC_COMM_WORLD,
+              "Bui collapse on 30x10, step 61 planned at %.3e s: Courant number %.12g in the soil, %.4g in "
+              "the film and the air\n",
+              next, courant[0], courant[1]);
+  EXPECT_NEAR(courant[0], 1, 1e-12);
+  EXPECT_GT(courant[1], 2); // 2.66 measured
+}
+
 TEST(Granular, ContinuationInMcRunsTenTimesTheThesisStep) {
   // The same dam at dt = 1e-3 s from rest: m_c grows from 1e2 s to 1e5 s over the first 20 ms (20 steps of
   // a 2.5 s run). Without it the first step is retried down to 7.5e-5 s.
