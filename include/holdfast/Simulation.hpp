@@ -117,6 +117,7 @@ private:
   FILE *csv_ = nullptr;
   int snapshot_ = 0;
   std::vector<std::pair<int, double>> snapshots_; // (index, time) of the snapshots written
+  bool xdmfWarned_ = false; // WriteXdmf has warned of the snapshots not in the output directory
   double nextOutput_ = 0, wallStart_ = 0, lastWall_ = 0;
   double operatorStep_ = 0;      // StepContext::fixedOperatorStep of the TS callbacks (0: the step)
   double globalsRelaxation_ = 1; // partitioned coupling: the share of their Newton step the globals take

@@ -1017,7 +1017,8 @@ PetscErrorCode Simulation::writeSnapshot(Vec U, double time) {
   snapshots_.push_back({snapshot_++, time});
   PetscMPIInt rank;
   PetscCallMPI(MPI_Comm_rank(comm_, &rank));
-  if (!rank) PetscCall(WriteXdmf(opt_.outputDir, snapshots_, mesh_.dim));
+  if (!rank) PetscCall(WriteXdmf(opt_.outputDir, snapshots_, mesh_.dim, !xdmfWarned_));
+  xdmfWarned_ = true;
   return 0;
 }
 

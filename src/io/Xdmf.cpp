@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <hdf5.h>
 #include <string>
+#include <sys/stat.h>
 #include <vector>
 
 namespace holdfast {
@@ -52,17 +53,24 @@ const char *topologyName(int dim, hsize_t nodes) {
 } // namespace
 
 PetscErrorCode WriteXdmf(const std::string &dir, const std::vector<std::pair<int, double>> &snapshots,
-                         int dim) {
+                         int dim, bool warnMissing) {
   const std::string path = dir + "/series.xmf";
   FILE *fp = fopen(path.c_str(), "w");
   PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot write %s", path.c_str());
   fprintf(fp, "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"2.0\">\n<Domain>\n"
               "<Grid Name=\"holdfast\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
+  std::vector<std::string> missing; // snapshots of the run that are not in dir
   for (const auto &[index, time] : snapshots) {
     char h5[64];
     std::snprintf(h5, sizeof h5, "state.%04d.h5", index);
     const std::string file = dir + "/" + h5;
+    struct stat st;
+    if (stat(file.c_str(), &st) != 0) { // a restart in a directory holding the checkpoint but not the run
+      missing.push_back(h5);
+      continue;
+    }
     hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0) fclose(fp);
     PetscCheck(f >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot read %s", file.c_str());
     hsize_t cells[2], verts[2];
     PetscCheck(dims2(f, "/viz/topology/cells", cells) && dims2(f, "/geometry/vertices", verts),
@@ -104,6 +112,13 @@ PetscErrorCode WriteXdmf(const std::string &dir, const std::vector<std::pair<int
   }
   fprintf(fp, "</Grid>\n</Domain>\n</Xdmf>\n");
   fclose(fp);
+  if (warnMissing && !missing.empty())
+    PetscCall(
+        PetscPrintf(PETSC_COMM_SELF,
+                    "holdfast: warning: %s lists %zu of the run's snapshots; %s and %zu more are not in %s "
+                    "(a restart in another directory)\n",
+                    path.c_str(), snapshots.size() - missing.size(), missing.front().c_str(),
+                    missing.size() - 1, dir.c_str()));
   return 0;
 }
 

@@ -122,6 +122,18 @@ rc, log = run("dam-break", "term", extra=["-holdfast_restart", ckpt])
 ok, why = same_files("dam-break-full", "term", "cells.*.csv")
 check("SIGTERM: the restart ends bitwise as the uninterrupted run", rc == 0 and ok, why or log)
 
+# A restart in another directory, given the checkpoint and series.csv but not the snapshots written before it:
+# it runs to the end, and series.xmf lists the snapshots that are there, with a warning naming a missing one.
+moved = os.path.join(work, "term-moved")
+os.makedirs(moved, exist_ok=True)
+for f in (ckpt, os.path.join(work, "term", "series.csv")):
+    shutil.copy(f, moved)
+rc, log = run("dam-break", "term-moved", extra=["-holdfast_restart", os.path.join(moved, os.path.basename(ckpt))])
+xmf = open(os.path.join(moved, "series.xmf")).read() if os.path.exists(os.path.join(moved, "series.xmf")) else ""
+check("a restart in another directory: exit 0, its snapshots in series.xmf, a warning naming state.0000.h5",
+      rc == 0 and "state.0000.h5 and" in log and "state.0000.h5" not in xmf and xmf.count('Name="step"') >= 1
+      and log.count("holdfast: warning") == 1, log)
+
 
 def max_relative_difference(a, b, name):
     def load(path):
