@@ -19,6 +19,9 @@
 // null-space component, amplified twice, stalls the outer Krylov solve; pin the level instead.
 //   -fieldsplit_pressure_slsc_ksp_type, -fieldsplit_pressure_slsc_pc_type   P's solver (default preonly,
 //                                                                           hypre)
+//   -fieldsplit_pressure_pc_slsc_wall_scale w   the velocities next to a wall weighted by w in the middle
+//       factor's D^-1 (default 0.7; 1: unweighted), after Elman and Tuminaro's boundary-adjusted commutator.
+//       P keeps D, so with w < 1 the square-couplings limit is no longer exact; the mass-dominated one is.
 #include <petscksp.h>
 
 namespace holdfast {
@@ -27,5 +30,9 @@ inline constexpr const char *PCSLSC = "slsc";
 
 // Registers the type with PCRegister; called once, before the solvers read their options.
 PetscErrorCode RegisterStabilisedLeastSquaresCommutator();
+
+// The type reads its options when its split is first set up, after a run has begun; this checks them under
+// prefix (e.g. "fieldsplit_pressure_") before it begins.
+PetscErrorCode CheckStabilisedLeastSquaresCommutatorOptions(MPI_Comm comm, const char *prefix);
 
 } // namespace holdfast

@@ -10,6 +10,7 @@ struct Data {
   Vec Dinv = nullptr;             // 1 / diag(A00), on the velocity split
   Vec u1 = nullptr, u2 = nullptr; // velocity-split work vectors
   Vec p1 = nullptr, p2 = nullptr; // pressure work vectors
+  PetscReal wallScale = 0.7;      // D^-1 of the rows that carry a wall's viscous term, scaled by it
 };
 
 PetscErrorCode DestroyVectors(Data *d) {
@@ -33,6 +34,36 @@ PetscErrorCode SchurBlocks(PC pc, Mat *A00, Mat *Ap00, Mat *A01, Mat *A10, Mat *
   return 0;
 }
 
+// The velocities next to a wall, damped in the commutator's weights after Elman and Tuminaro's
+// boundary-adjusted least-squares commutator (ETNA 35, 2009): there the commutator of the momentum operator
+// with the gradient fails, and with undamped weights that error grows with each mesh doubling. A row of A00
+// sums to its mass term plus its faces' convection, which continuity makes ~ 0, except where a wall adds its
+// viscous term to the diagonal alone. So a row next to a wall sums to more than a quarter of its diagonal
+// while coupling to its neighbours by more than a quarter of it too (a row of mass alone couples to none,
+// and SIMPLE's limit stays exact). Those rows' D is divided by scale (their D^-1 multiplied by it).
+PetscErrorCode ScaleWallRows(Mat A, PetscReal scale, Vec diag) {
+  PetscInt r0, r1;
+  PetscCall(MatGetOwnershipRange(A, &r0, &r1));
+  PetscScalar *dg;
+  PetscCall(VecGetArray(diag, &dg));
+  for (PetscInt r = r0; r < r1; ++r) {
+    PetscInt n;
+    const PetscInt *cols;
+    const PetscScalar *vals;
+    PetscReal sum = 0, coupling = 0;
+    PetscCall(MatGetRow(A, r, &n, &cols, &vals));
+    for (PetscInt k = 0; k < n; ++k) {
+      sum += PetscRealPart(vals[k]);
+      if (cols[k] != r) coupling += PetscAbsScalar(vals[k]);
+    }
+    PetscCall(MatRestoreRow(A, r, &n, &cols, &vals));
+    const PetscReal d = PetscAbsScalar(dg[r - r0]);
+    if (PetscAbsReal(sum) > 0.25 * d && coupling > 0.25 * d) dg[r - r0] /= scale;
+  }
+  PetscCall(VecRestoreArray(diag, &dg));
+  return 0;
+}
+
 PetscErrorCode SetUp(PC pc) {
   Data *d = (Data *)pc->data;
   Mat Ap00, P;
@@ -51,6 +82,7 @@ PetscErrorCode SetUp(PC pc) {
     PetscCall(MatCreateVecs(P, &d->p1, &d->p2));
   }
   PetscCall(MatGetDiagonal(Ap00, d->Dinv));
+  if (d->wallScale != 1) PetscCall(ScaleWallRows(Ap00, d->wallScale, d->Dinv));
   PetscCall(VecReciprocal(d->Dinv));
   PetscCall(KSPSetOperators(d->simple, P, P));
   return 0;
@@ -77,13 +109,26 @@ PetscErrorCode Apply(PC pc, Vec x, Vec y) {
   return 0;
 }
 
-PetscErrorCode SetFromOptions(PC pc, PetscOptionItems *) {
+PetscErrorCode CheckWallScale(MPI_Comm comm, PetscReal w) {
+  PetscCheck(w > 0 && w <= 1, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-pc_slsc_wall_scale must lie in (0, 1], got %g", (double)w);
+  return 0;
+}
+
+PetscErrorCode SetFromOptions(PC pc, PetscOptionItems *PetscOptionsObject) {
   Data *d = (Data *)pc->data;
   const char *prefix;
   PetscCall(PCGetOptionsPrefix(pc, &prefix));
   PetscCall(KSPSetOptionsPrefix(d->simple, prefix));
   PetscCall(KSPAppendOptionsPrefix(d->simple, "slsc_"));
   PetscCall(KSPSetFromOptions(d->simple));
+  PetscOptionsHeadBegin(PetscOptionsObject, "Stabilised least-squares commutator (-pc_type slsc)");
+  PetscCall(
+      PetscOptionsReal("-pc_slsc_wall_scale",
+                       "Weight of the velocities next to a wall in the commutator's D^-1, in (0, 1] [-]",
+                       NULL, d->wallScale, &d->wallScale, NULL));
+  PetscOptionsHeadEnd();
+  PetscCall(CheckWallScale(PetscObjectComm((PetscObject)pc), d->wallScale));
   return 0;
 }
 
@@ -135,6 +180,14 @@ PetscErrorCode Create(PC pc) {
 }
 
 } // namespace
+
+PetscErrorCode CheckStabilisedLeastSquaresCommutatorOptions(MPI_Comm comm, const char *prefix) {
+  PetscReal w = 1;
+  PetscBool set;
+  PetscCall(PetscOptionsGetReal(NULL, prefix, "-pc_slsc_wall_scale", &w, &set));
+  if (set) PetscCall(CheckWallScale(comm, w));
+  return 0;
+}
 
 PetscErrorCode RegisterStabilisedLeastSquaresCommutator() {
   static bool registered = false;

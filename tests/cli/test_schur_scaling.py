@@ -1,11 +1,12 @@
 #!/usr/bin/python3
 """Krylov iterations per Newton iteration of the near-steady cavity (Re 100, dt = 2 s, 3 steps; issue 13's
 target 3) with the stabilised least-squares commutator for the pressure Schur complement
-(-fieldsplit_pressure_pc_type slsc). Target 3 asks for less than 25 % growth per mesh doubling; the commutator
-measures 5 % and 21 % over 32^2 -> 64^2 -> 128^2, where SIMPLE's approximation (selfp with AMG, the default)
-grows by 42 % and 71 %. Checks: the growth of each doubling below 25 %; on 64^2 at most 0.4 times SIMPLE's
-iterations (measured 0.25); the same flow as SIMPLE's preconditioner, kinetic energy to 1e-9 relative (Newton
-to 1e-8; measured 3e-12). Prints 'N passed, N failed'."""
+(-fieldsplit_pressure_pc_type slsc, its wall weights at their default 0.7). Target 3 asks for less than 25 %
+growth per mesh doubling over three doublings; the commutator measures -8 %, +6 % and +19 % over 32^2 -> 64^2 ->
+128^2 -> 256^2 (without the wall weights -7 %, +16 %, +30 %), where SIMPLE's approximation (selfp with AMG, the
+default) grows by 42 %, 71 % and 90 %. Checks: the growth of each doubling below 25 %; on 64^2 at most 0.4 times
+SIMPLE's iterations (measured 0.30); the same flow as SIMPLE's preconditioner, kinetic energy to 1e-9 relative
+(Newton to 1e-8; measured 3e-12). Prints 'N passed, N failed'."""
 import csv
 import os
 import re
@@ -34,9 +35,9 @@ def run(n, pc):
     return per, energy
 
 
-slsc = {n: run(n, "slsc") for n in (32, 64, 128)}
+slsc = {n: run(n, "slsc") for n in (32, 64, 128, 256)}
 simple = run(64, "hypre")
-for coarse, fine in ((32, 64), (64, 128)):
+for coarse, fine in ((32, 64), (64, 128), (128, 256)):
     growth = slsc[fine][0] / slsc[coarse][0] - 1
     print(f"growth {coarse}^2 -> {fine}^2: {100 * growth:.1f} %")
     checks[f"growth {coarse}^2 -> {fine}^2 below 25 %"] = growth < 0.25

@@ -1,7 +1,8 @@
 // The stabilised least-squares commutator (-pc_type slsc) in its two exact limits, with LU for SIMPLE's
 // matrix P = A11 - A10 D^-1 A01:
-// - A00 diagonal (the mass-dominated limit): it is SIMPLE's P^-1, whatever A11;
-// - A01 and A10 square and invertible, A11 = 0: it is the Schur complement's inverse, whatever A00.
+// - A00 diagonal (the mass-dominated limit): it is SIMPLE's P^-1, whatever A11 and the wall weights;
+// - A01 and A10 square and invertible, A11 = 0: it is the Schur complement's inverse, whatever A00;
+// and its weights of the velocities next to a wall (-pc_slsc_wall_scale) on a 1D viscous row of cells.
 // The blocks are random, A00 diagonally dominant.
 #include "holdfast/StabilisedLeastSquaresCommutator.hpp"
 #include <gtest/gtest.h>
@@ -41,10 +42,12 @@ struct Blocks {
   }
 };
 
-// y = slsc(x), with LU for P.
-void ApplySlsc(Blocks &b, Vec x, Vec y) {
+// y = slsc(x), with LU for P, the velocities next to a wall weighted by wallScale (1: unweighted, as the
+// exact limits need; the type's default is 0.7).
+void ApplySlsc(Blocks &b, Vec x, Vec y, const char *wallScale = "1") {
   ASSERT_EQ(RegisterStabilisedLeastSquaresCommutator(), 0);
   ASSERT_EQ(PetscOptionsSetValue(NULL, "-slsc_test_slsc_pc_type", "lu"), 0);
+  ASSERT_EQ(PetscOptionsSetValue(NULL, "-slsc_test_pc_slsc_wall_scale", wallScale), 0);
   PC pc;
   PCCreate(PETSC_COMM_SELF, &pc);
   PCSetOptionsPrefix(pc, "slsc_test_");
@@ -55,6 +58,7 @@ void ApplySlsc(Blocks &b, Vec x, Vec y) {
   ASSERT_EQ(PCApply(pc, x, y), 0);
   PCDestroy(&pc);
   PetscOptionsClearValue(NULL, "-slsc_test_slsc_pc_type");
+  PetscOptionsClearValue(NULL, "-slsc_test_pc_slsc_wall_scale");
 }
 
 // y = P^-1 x by LU: SIMPLE's preconditioner.
@@ -94,10 +98,66 @@ TEST(StabilisedLeastSquaresCommutator, IsSimpleWhereTheVelocityBlockIsDiagonal) 
   MatCreateVecs(b.P, &x, &y);
   VecDuplicate(x, &z);
   VecSetRandom(x, NULL);
-  ApplySlsc(b, x, y);
   SolveSimple(b, x, z);
+  ApplySlsc(b, x, y);
+  EXPECT_LT(RelativeDifference(y, z), 1e-12);
+  // A row of mass alone is no wall's: the weights leave this limit exact.
+  ApplySlsc(b, x, y, "0.5");
   EXPECT_LT(RelativeDifference(y, z), 1e-12);
   VecDestroy(&x), VecDestroy(&y), VecDestroy(&z);
+}
+
+// A00 of one velocity component on a 1D row of cells with walls at both ends, viscous-dominated (mass 0.01
+// against face coefficients 1, the wall's face at half a cell: 2): the end rows alone are a wall's, and their
+// weight in D^-1 is multiplied by the scale.
+TEST(StabilisedLeastSquaresCommutator, WeightsTheVelocitiesNextToAWall) {
+  std::mt19937 rng(7);
+  const PetscInt nu = 10, np = 4;
+  Blocks b;
+  MatCreateSeqDense(PETSC_COMM_SELF, nu, nu, NULL, &b.A00);
+  for (PetscInt i = 0; i < nu; ++i) {
+    const bool wall = i == 0 || i == nu - 1;
+    MatSetValue(b.A00, i, i, 0.01 + (wall ? 3 : 2), INSERT_VALUES);
+    if (i > 0) MatSetValue(b.A00, i, i - 1, -1, INSERT_VALUES);
+    if (i < nu - 1) MatSetValue(b.A00, i, i + 1, -1, INSERT_VALUES);
+  }
+  MatAssemblyBegin(b.A00, MAT_FINAL_ASSEMBLY);
+  MatAssemblyEnd(b.A00, MAT_FINAL_ASSEMBLY);
+  b.A01 = Random(nu, np, rng, 0);
+  b.A10 = Random(np, nu, rng, 0);
+  b.A11 = Random(np, np, rng, -3);
+  b.assemble();
+  Vec x, y, z, p1, p2, u1, u2, w;
+  MatCreateVecs(b.P, &x, &y);
+  for (Vec *v : {&z, &p1, &p2}) VecDuplicate(x, v);
+  MatCreateVecs(b.A00, &u1, &u2);
+  VecDuplicate(u1, &w);
+  VecSetRandom(x, NULL);
+  ApplySlsc(b, x, y, "0.5");
+  // -P^-1 (A10 W A00 W A01 - A11) P^-1 x, W = D^-1 with its two end entries halved
+  MatGetDiagonal(b.A00, w);
+  VecReciprocal(w);
+  PetscScalar half[2] = {0, 0};
+  const PetscInt ends[2] = {0, nu - 1};
+  VecGetValues(w, 2, ends, half);
+  half[0] *= 0.5, half[1] *= 0.5;
+  VecSetValues(w, 2, ends, half, INSERT_VALUES);
+  VecAssemblyBegin(w), VecAssemblyEnd(w);
+  SolveSimple(b, x, p1);
+  MatMult(b.A01, p1, u1);
+  VecPointwiseMult(u1, u1, w);
+  MatMult(b.A00, u1, u2);
+  VecPointwiseMult(u2, u2, w);
+  MatMult(b.A10, u2, p2);
+  MatMult(b.A11, p1, z);
+  VecAXPY(p2, -1.0, z);
+  SolveSimple(b, p2, z);
+  VecScale(z, -1.0);
+  EXPECT_LT(RelativeDifference(y, z), 1e-12);
+  // ... where the unweighted commutator differs from it.
+  ApplySlsc(b, x, y);
+  EXPECT_GT(RelativeDifference(y, z), 1e-3);
+  for (Vec *v : {&x, &y, &z, &p1, &p2, &u1, &u2, &w}) VecDestroy(v);
 }
 
 TEST(StabilisedLeastSquaresCommutator, InvertsTheSchurComplementOfSquareCouplings) {
