@@ -5,12 +5,18 @@
 namespace holdfast {
 namespace {
 
+// 0.7: the fewest Krylov iterations on the cavity from 128^2 on; smaller weights flatten the growth with
+// the mesh further at more iterations on every mesh (docs/speed.md).
+constexpr PetscReal kWallScale = 0.7;
+constexpr const char *kWallScaleHelp =
+    "Weight of the velocities next to a wall in the commutator's D^-1, in (0, 1] (1: unweighted) [-]";
+
 struct Data {
-  KSP simple = nullptr;           // approximately inverts P, SIMPLE's matrix
-  Vec Dinv = nullptr;             // 1 / diag(A00), on the velocity split
-  Vec u1 = nullptr, u2 = nullptr; // velocity-split work vectors
-  Vec p1 = nullptr, p2 = nullptr; // pressure work vectors
-  PetscReal wallScale = 0.7;      // D^-1 of the rows that carry a wall's viscous term, scaled by it
+  KSP simple = nullptr;             // approximately inverts P, SIMPLE's matrix
+  Vec Dinv = nullptr;               // 1 / diag(A00), on the velocity split
+  Vec u1 = nullptr, u2 = nullptr;   // velocity-split work vectors
+  Vec p1 = nullptr, p2 = nullptr;   // pressure work vectors
+  PetscReal wallScale = kWallScale; // D^-1 of the rows that carry a wall's viscous term, scaled by it
 };
 
 PetscErrorCode DestroyVectors(Data *d) {
@@ -123,10 +129,7 @@ PetscErrorCode SetFromOptions(PC pc, PetscOptionItems *PetscOptionsObject) {
   PetscCall(KSPAppendOptionsPrefix(d->simple, "slsc_"));
   PetscCall(KSPSetFromOptions(d->simple));
   PetscOptionsHeadBegin(PetscOptionsObject, "Stabilised least-squares commutator (-pc_type slsc)");
-  PetscCall(
-      PetscOptionsReal("-pc_slsc_wall_scale",
-                       "Weight of the velocities next to a wall in the commutator's D^-1, in (0, 1] [-]",
-                       NULL, d->wallScale, &d->wallScale, NULL));
+  PetscCall(PetscOptionsReal("-pc_slsc_wall_scale", kWallScaleHelp, NULL, d->wallScale, &d->wallScale, NULL));
   PetscOptionsHeadEnd();
   PetscCall(CheckWallScale(PetscObjectComm((PetscObject)pc), d->wallScale));
   return 0;
@@ -182,10 +185,12 @@ PetscErrorCode Create(PC pc) {
 } // namespace
 
 PetscErrorCode CheckStabilisedLeastSquaresCommutatorOptions(MPI_Comm comm, const char *prefix) {
-  PetscReal w = 1;
-  PetscBool set;
-  PetscCall(PetscOptionsGetReal(NULL, prefix, "-pc_slsc_wall_scale", &w, &set));
-  if (set) PetscCall(CheckWallScale(comm, w));
+  PetscReal w = kWallScale;
+  PetscOptionsBegin(comm, prefix,
+                    "Stabilised least-squares commutator (-pc_type slsc), checked before the run", NULL);
+  PetscCall(PetscOptionsReal("-pc_slsc_wall_scale", kWallScaleHelp, NULL, w, &w, NULL));
+  PetscOptionsEnd();
+  PetscCall(CheckWallScale(comm, w));
   return 0;
 }
 
