@@ -66,6 +66,7 @@ PetscErrorCode SetSolverDefaults(const Layout &layout, bool stepOperator) {
   // solve (no reduction in 300 iterations on the cavity); smoothing there instead converges in ~22.
   if (nglobal > 0) PetscCall(SetDefault((pm + "pc_hypre_boomeramg_relax_type_coarse").c_str(), l1));
   PetscCall(SetDefault((pm + "slsc_pc_hypre_boomeramg_relax_type_all").c_str(), l1)); // -pc_type slsc's P
+  // -pc_type slsc reads its options at the first solve, after the run has written its first output
   PetscCall(CheckStabilisedLeastSquaresCommutatorOptions(PETSC_COMM_WORLD, pm.substr(1).c_str()));
   PetscCall(SetDefault("-simple_pressure_pc_hypre_boomeramg_relax_type_all", l1));
   if (pcSet) return 0; // the user's choice

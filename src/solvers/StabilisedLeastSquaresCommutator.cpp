@@ -13,7 +13,7 @@ constexpr const char *kWallScaleHelp =
 
 struct Data {
   KSP simple = nullptr;             // approximately inverts P, SIMPLE's matrix
-  Vec Dinv = nullptr;               // 1 / diag(A00), on the velocity split
+  Vec Dinv = nullptr;               // 1 / diag(A00), its wall rows weighted, on the velocity split
   Vec u1 = nullptr, u2 = nullptr;   // velocity-split work vectors
   Vec p1 = nullptr, p2 = nullptr;   // pressure work vectors
   PetscReal wallScale = kWallScale; // D^-1 of the rows that carry a wall's viscous term, scaled by it
@@ -140,8 +140,11 @@ PetscErrorCode View(PC pc, PetscViewer viewer) {
   PetscBool ascii;
   PetscCall(PetscObjectTypeCompare((PetscObject)viewer, PETSCVIEWERASCII, &ascii));
   if (!ascii) return 0;
-  PetscCall(PetscViewerASCIIPrintf(viewer, "  -P^-1 (A10 D^-1 A00 D^-1 A01 - A11) P^-1, D = diag(A00), "
-                                           "P = A11 - A10 D^-1 A01; P's solver:\n"));
+  PetscCall(
+      PetscViewerASCIIPrintf(viewer,
+                             "  -P^-1 (A10 W A00 W A01 - A11) P^-1, W = diag(A00)^-1 (times %g next to a "
+                             "wall), P = A11 - A10 diag(A00)^-1 A01; P's solver:\n",
+                             (double)d->wallScale));
   PetscCall(PetscViewerASCIIPushTab(viewer));
   PetscCall(KSPView(d->simple, viewer));
   PetscCall(PetscViewerASCIIPopTab(viewer));
