@@ -22,6 +22,8 @@
 //   -fieldsplit_pressure_pc_slsc_wall_scale w   the velocities next to a wall weighted by w in the middle
 //       factor's D^-1 (default 0.7; 1: unweighted), after Elman and Tuminaro's boundary-adjusted commutator.
 //       P keeps D, so with w < 1 the square-couplings limit is no longer exact; the mass-dominated one is.
+//       The wall rows are found from A00 where its mass term is small (large steps); where it is not,
+//       none is weighted.
 #include <petscksp.h>
 
 namespace holdfast {
@@ -32,7 +34,7 @@ inline constexpr const char *PCSLSC = "slsc";
 PetscErrorCode RegisterStabilisedLeastSquaresCommutator();
 
 // The type reads its options when its split is first set up, after a run has begun; this checks them under
-// prefix (e.g. "fieldsplit_pressure_") before it begins.
+// prefix (e.g. "fieldsplit_pressure_") before it begins, where that prefix's -pc_type is slsc.
 PetscErrorCode CheckStabilisedLeastSquaresCommutatorOptions(MPI_Comm comm, const char *prefix);
 
 } // namespace holdfast

@@ -420,7 +420,7 @@ PetscErrorCode Simulation::solveFollowers(TS ts, double t, Vec X) {
 }
 
 PetscErrorCode Simulation::setUpSolver() {
-  PetscCall(SetSolverDefaults(physics_->layout(), !opt_.ida));
+  PetscCall(SetSolverDefaults(comm_, physics_->layout(), !opt_.ida));
   const char *drivers[] = {"monolithic", "simple"}, *predictors[] = {"none", "linear"},
              *couplings[] = {"monolithic", "partitioned"};
   PetscInt driver = 0, predictor = 1, coupling = 0, stall = 0, reuseIts = 0;

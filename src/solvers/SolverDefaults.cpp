@@ -16,7 +16,7 @@ PetscErrorCode SetDefault(const char *name, const char *value) {
 }
 } // namespace
 
-PetscErrorCode SetSolverDefaults(const Layout &layout, bool stepOperator) {
+PetscErrorCode SetSolverDefaults(MPI_Comm comm, const Layout &layout, bool stepOperator) {
   PetscCall(SetDefault("-snes_type", "newtonls"));
   PetscCall(SetDefault("-ksp_type", "fgmres"));
   PetscCall(SetDefault("-ksp_rtol", "1e-6"));
@@ -67,7 +67,7 @@ PetscErrorCode SetSolverDefaults(const Layout &layout, bool stepOperator) {
   if (nglobal > 0) PetscCall(SetDefault((pm + "pc_hypre_boomeramg_relax_type_coarse").c_str(), l1));
   PetscCall(SetDefault((pm + "slsc_pc_hypre_boomeramg_relax_type_all").c_str(), l1)); // -pc_type slsc's P
   // -pc_type slsc reads its options at the first solve, after the run has written its first output
-  PetscCall(CheckStabilisedLeastSquaresCommutatorOptions(PETSC_COMM_WORLD, pm.substr(1).c_str()));
+  PetscCall(CheckStabilisedLeastSquaresCommutatorOptions(comm, pm.substr(1).c_str()));
   PetscCall(SetDefault("-simple_pressure_pc_hypre_boomeramg_relax_type_all", l1));
   if (pcSet) return 0; // the user's choice
   // Velocity-pressure Schur complement, both blocks on BoomerAMG. With a free surface the water fraction

@@ -1,6 +1,8 @@
 #include "holdfast/StabilisedLeastSquaresCommutator.hpp"
 // The type sets its operations as PETSc's own preconditioners do, through the private header.
 #include <petsc/private/pcimpl.h>
+#include <string>
+#include <vector>
 
 namespace holdfast {
 namespace {
@@ -44,14 +46,18 @@ PetscErrorCode SchurBlocks(PC pc, Mat *A00, Mat *Ap00, Mat *A01, Mat *A10, Mat *
 // boundary-adjusted least-squares commutator (ETNA 35, 2009): there the commutator of the momentum operator
 // with the gradient fails, and with undamped weights that error grows with each mesh doubling. A row of A00
 // sums to its mass term plus its faces' convection, which continuity makes ~ 0, except where a wall adds its
-// viscous term to the diagonal alone. So a row next to a wall sums to more than a quarter of its diagonal
-// while coupling to its neighbours by more than a quarter of it too (a row of mass alone couples to none,
-// and SIMPLE's limit stays exact). Those rows' D is divided by scale (their D^-1 multiplied by it).
+// viscous term to the diagonal alone. At the large steps the commutator is for, the mass term is small, and
+// the rows next to a wall are those that sum to more than a quarter of their diagonal while coupling to
+// their neighbours by more than a quarter of it too (a row of mass alone couples to none, and SIMPLE's limit
+// stays exact). Where the mass term is comparable to the couplings (Courant numbers near 1) every row passes
+// that test, and it no longer tells walls apart: if more than a third of the rows pass, none is weighted.
+// The weighted rows' D is divided by scale (their D^-1 multiplied by it).
 PetscErrorCode ScaleWallRows(Mat A, PetscReal scale, Vec diag) {
   PetscInt r0, r1;
   PetscCall(MatGetOwnershipRange(A, &r0, &r1));
-  PetscScalar *dg;
-  PetscCall(VecGetArray(diag, &dg));
+  const PetscScalar *dg;
+  PetscCall(VecGetArrayRead(diag, &dg));
+  std::vector<PetscInt> walls;
   for (PetscInt r = r0; r < r1; ++r) {
     PetscInt n;
     const PetscInt *cols;
@@ -64,9 +70,21 @@ PetscErrorCode ScaleWallRows(Mat A, PetscReal scale, Vec diag) {
     }
     PetscCall(MatRestoreRow(A, r, &n, &cols, &vals));
     const PetscReal d = PetscAbsScalar(dg[r - r0]);
-    if (PetscAbsReal(sum) > 0.25 * d && coupling > 0.25 * d) dg[r - r0] /= scale;
+    if (PetscAbsReal(sum) > 0.25 * d && coupling > 0.25 * d) walls.push_back(r - r0);
   }
-  PetscCall(VecRestoreArray(diag, &dg));
+  PetscCall(VecRestoreArrayRead(diag, &dg));
+  PetscInt counts[2] = {(PetscInt)walls.size(), r1 - r0};
+  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, counts, 2, MPIU_INT, MPI_SUM, PetscObjectComm((PetscObject)A)));
+  if (3 * counts[0] > counts[1]) {
+    PetscCall(
+        PetscInfo(A, "slsc: %" PetscInt_FMT " of %" PetscInt_FMT " rows look like a wall's; none weighted\n",
+                  counts[0], counts[1]));
+    return 0;
+  }
+  PetscScalar *w;
+  PetscCall(VecGetArray(diag, &w));
+  for (PetscInt i : walls) w[i] /= scale;
+  PetscCall(VecRestoreArray(diag, &w));
   return 0;
 }
 
@@ -188,6 +206,11 @@ PetscErrorCode Create(PC pc) {
 } // namespace
 
 PetscErrorCode CheckStabilisedLeastSquaresCommutatorOptions(MPI_Comm comm, const char *prefix) {
+  char type[64] = "";
+  PetscBool set;
+  PetscCall(PetscOptionsGetString(NULL, prefix, "-pc_type", type, sizeof type, &set));
+  // Elsewhere the option is left unread, so that PETSc reports it as unused.
+  if (!set || std::string(type) != PCSLSC) return 0;
   PetscReal w = kWallScale;
   PetscOptionsBegin(comm, prefix,
                     "Stabilised least-squares commutator (-pc_type slsc), checked before the run", NULL);

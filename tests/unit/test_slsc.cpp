@@ -107,17 +107,15 @@ TEST(StabilisedLeastSquaresCommutator, IsSimpleWhereTheVelocityBlockIsDiagonal) 
   VecDestroy(&x), VecDestroy(&y), VecDestroy(&z);
 }
 
-// A00 of one velocity component on a 1D row of cells with walls at both ends, viscous-dominated (mass 0.01
-// against face coefficients 1, the wall's face at half a cell: 2): the end rows alone are a wall's, and their
-// weight in D^-1 is multiplied by the scale.
-TEST(StabilisedLeastSquaresCommutator, WeightsTheVelocitiesNextToAWall) {
+// A00 of one velocity component on a 1D row of nu cells with walls at both ends: each cell's mass term, face
+// coefficients 1, the wall's face at half a cell (2); the couplings to 4 pressures random.
+void RowOfCells(Blocks &b, PetscInt nu, PetscReal mass) {
   std::mt19937 rng(7);
-  const PetscInt nu = 10, np = 4;
-  Blocks b;
+  const PetscInt np = 4;
   MatCreateSeqDense(PETSC_COMM_SELF, nu, nu, NULL, &b.A00);
   for (PetscInt i = 0; i < nu; ++i) {
     const bool wall = i == 0 || i == nu - 1;
-    MatSetValue(b.A00, i, i, 0.01 + (wall ? 3 : 2), INSERT_VALUES);
+    MatSetValue(b.A00, i, i, mass + (wall ? 3 : 2), INSERT_VALUES);
     if (i > 0) MatSetValue(b.A00, i, i - 1, -1, INSERT_VALUES);
     if (i < nu - 1) MatSetValue(b.A00, i, i + 1, -1, INSERT_VALUES);
   }
@@ -127,6 +125,14 @@ TEST(StabilisedLeastSquaresCommutator, WeightsTheVelocitiesNextToAWall) {
   b.A10 = Random(np, nu, rng, 0);
   b.A11 = Random(np, np, rng, -3);
   b.assemble();
+}
+
+// Viscous-dominated (mass 0.01 against the couplings' 2): the end rows alone are a wall's, and their weight
+// in D^-1 is multiplied by the scale.
+TEST(StabilisedLeastSquaresCommutator, WeightsTheVelocitiesNextToAWall) {
+  const PetscInt nu = 10;
+  Blocks b;
+  RowOfCells(b, nu, 0.01);
   Vec x, y, z, p1, p2, u1, u2, w;
   MatCreateVecs(b.P, &x, &y);
   for (Vec *v : {&z, &p1, &p2}) VecDuplicate(x, v);
@@ -158,6 +164,21 @@ TEST(StabilisedLeastSquaresCommutator, WeightsTheVelocitiesNextToAWall) {
   ApplySlsc(b, x, y);
   EXPECT_GT(RelativeDifference(y, z), 1e-3);
   for (Vec *v : {&x, &y, &z, &p1, &p2, &u1, &u2, &w}) VecDestroy(v);
+}
+
+// The same row at a Courant number near 1 (mass 2 against the couplings' 2): every row then sums to more than
+// a quarter of its diagonal, the test no longer tells the walls apart, and none is weighted.
+TEST(StabilisedLeastSquaresCommutator, WeightsNoRowWhereTheMassIsComparable) {
+  Blocks b;
+  RowOfCells(b, 10, 2);
+  Vec x, y, z;
+  MatCreateVecs(b.P, &x, &y);
+  VecDuplicate(x, &z);
+  VecSetRandom(x, NULL);
+  ApplySlsc(b, x, y, "0.5");
+  ApplySlsc(b, x, z);
+  EXPECT_EQ(RelativeDifference(y, z), 0);
+  VecDestroy(&x), VecDestroy(&y), VecDestroy(&z);
 }
 
 TEST(StabilisedLeastSquaresCommutator, InvertsTheSchurComplementOfSquareCouplings) {

@@ -23,7 +23,7 @@ Layout Flow(bool freeSurface, bool viscoplastic = false) {
 std::string After(const Layout &L, bool stepOperator, const char *user, const char *name) {
   EXPECT_EQ(PetscOptionsClear(NULL), 0);
   EXPECT_EQ(PetscOptionsInsertString(NULL, user), 0);
-  EXPECT_EQ(SetSolverDefaults(L, stepOperator), 0);
+  EXPECT_EQ(SetSolverDefaults(PETSC_COMM_WORLD, L, stepOperator), 0);
   char value[64] = "";
   PetscBool set;
   EXPECT_EQ(PetscOptionsGetString(NULL, NULL, name, value, sizeof value, &set), 0);
