@@ -18,7 +18,7 @@ endfunction()
 holdfast_test(unit_closures unit/test_closures.cpp unit/test_granular_closures.cpp unit/test_rolling_frame.cpp
               unit/test_line_search.cpp unit/test_divergence.cpp unit/test_stress_velocity.cpp
               unit/test_slsc.cpp unit/test_courant.cpp unit/test_solver_defaults.cpp
-              unit/test_pc_reuse.cpp unit/test_newton_step_limit.cpp)
+              unit/test_pc_reuse.cpp unit/test_newton_step_limit.cpp unit/test_linear_stall.cpp)
 add_test(NAME unit_closures COMMAND unit_closures)
 
 holdfast_test(verify_jacobian verification/test_jacobian.cpp)

@@ -110,6 +110,7 @@ private:
   // -holdfast_followers after: J_ and P_ are the leaders' (Assembler::Part::Leaders); the followers' entries,
   // their matrix on their own entries, and its linear solve (-followers_ksp_*).
   bool followersAfter_ = false;
+  PetscInt linearStall_ = 100; // -holdfast_linear_stall_iterations
   IS followerIS_ = nullptr;
   Mat followerJ_ = nullptr, followerBlock_ = nullptr;
   KSP followerKsp_ = nullptr;

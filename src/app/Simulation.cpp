@@ -1,6 +1,7 @@
 #include "holdfast/Simulation.hpp"
 #include "holdfast/CompactSchurPreconditioner.hpp"
 #include "holdfast/DivergenceTest.hpp"
+#include "holdfast/LinearStallTest.hpp"
 #include "holdfast/NewtonStepLimit.hpp"
 #include "holdfast/Output.hpp"
 #include "holdfast/StabilisedLeastSquaresCommutator.hpp"
@@ -449,6 +450,11 @@ PetscErrorCode Simulation::setUpSolver() {
                       "has not halved over this many iterations fails (DIVERGED_LOCAL_MIN) and its step is "
                       "retried smaller; 0 for never [-]",
                       NULL, stall, &stall, NULL));
+  PetscCall(PetscOptionsInt("-holdfast_linear_stall_iterations",
+                            "Monolithic Newton: a Krylov solve whose residual has not halved over this many "
+                            "iterations fails (DIVERGED_ITS) before -ksp_max_it, and its step is retried "
+                            "smaller; 0 for never [-]",
+                            NULL, linearStall_, &linearStall_, NULL));
   PetscCall(PetscOptionsInt("-holdfast_pc_reuse_its",
                             "Monolithic Newton: keep the preconditioner (an LU's factors) across Newton "
                             "iterations and steps until a Krylov solve on it needs this many iterations, "
@@ -530,6 +536,13 @@ PetscErrorCode Simulation::setUpSolver() {
   }
   PetscCheck(reuseIts == 0 || (driver == 0 && !opt_.ida), comm_, PETSC_ERR_SUP,
              "-holdfast_pc_reuse_its: for the monolithic driver with PETSc TS");
+  if (driver == 0) { // AddLinearStallTest refuses a negative window
+    SNES snes;
+    KSP ksp;
+    PetscCall(TSGetSNES(ts_, &snes));
+    PetscCall(SNESGetKSP(snes, &ksp));
+    PetscCall(AddLinearStallTest(ksp, linearStall_));
+  }
   if (reuseIts != 0) { // setUp refuses a negative count
     SNES snes;
     PetscCall(TSGetSNES(ts_, &snes));

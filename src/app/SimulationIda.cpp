@@ -2,6 +2,7 @@
 // of the same residual F(t, U, Udot) = 0. The nonlinear solve of each step is still PETSc SNES with
 // the scene's fieldsplit preconditioner (SUNNonlinSol_PetscSNES); the Jacobian dF/dU + cj dF/dUdot is
 // the AD Jacobian. Pressure is algebraic and excluded from the error test.
+#include "holdfast/LinearStallTest.hpp"
 #include "holdfast/Simulation.hpp"
 #include <cmath>
 #include <cstdlib>
@@ -129,6 +130,11 @@ PetscErrorCode Simulation::runIda() {
   PetscCall(SNESSetJacobian(snes, J_, P_ ? P_ : J_, Jacobian, &c));
   PetscCall(SNESSetFromOptions(snes));
   PetscCall(attachCompactSchur(snes));
+  {
+    KSP ksp;
+    PetscCall(SNESGetKSP(snes, &ksp));
+    PetscCall(AddLinearStallTest(ksp, linearStall_));
+  }
   if (physics_->layout().anyBounded()) {
     SNESLineSearch ls;
     PetscCall(SNESGetLineSearch(snes, &ls));

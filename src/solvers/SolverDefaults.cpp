@@ -20,7 +20,9 @@ PetscErrorCode SetSolverDefaults(MPI_Comm comm, const Layout &layout, bool stepO
   PetscCall(SetDefault("-snes_type", "newtonls"));
   PetscCall(SetDefault("-ksp_type", "fgmres"));
   PetscCall(SetDefault("-ksp_rtol", "1e-6"));
-  PetscCall(SetDefault("-ksp_max_it", "300")); // a stalled linear solve fails the step fast
+  // A stalled linear solve fails its step after -holdfast_linear_stall_iterations (LinearStallTest); the cap
+  // is for the slow ones that still converge.
+  PetscCall(SetDefault("-ksp_max_it", "1000"));
   PetscCall(SetDefault("-ksp_gmres_restart", "100"));
   // BoomerAMG's default hybrid Gauss-Seidel smoother diverges on the selfp pressure operator of a
   // free surface once the step passes ~2e-4 s (column collapse, 30x18); l1-scaled Jacobi does not.
