@@ -4,8 +4,9 @@ plastic strain (or, in runs without it, the strain norm) at up to
 six snapshots (hold.png; a hull whose roll is an unknown is drawn turned by its angle, as it lies in the
 sea), and from series.csv the roll angle, the normal force on the right hopper, the heeling moment of the
 cargo about the roll axis (a prescribed roll's runs) and its centre of gravity over time
-(hold_forces.png).
-usage: plot_hold.py OUTPUT_DIR [--times 1,8,15,...]"""
+(hold_forces.png). With several output directories, one snapshot of each at the first of --times, side by
+side (hold.png in the first directory, or --png).
+usage: plot_hold.py OUTPUT_DIR [OUTPUT_DIR ...] [--times 1,8,15,...] [--png FILE]"""
 import argparse
 import csv
 import os
@@ -28,18 +29,34 @@ OUTLINE = np.array([[6.35, 0], [25.91, 0], [32.26, 3.03], [32.26, 9.33], [27.81,
 CARGO = LinearSegmentedColormap.from_list("cargo", ["#dbe9f6", "#8c5a2b"])  # air to ore
 
 ap = argparse.ArgumentParser()
-ap.add_argument("out")
+ap.add_argument("outs", nargs="+", metavar="out")
 ap.add_argument("--times", default="", help="snapshot times to show [s], default: six spread over the run")
+ap.add_argument("--png", help="the snapshots' picture (default: hold.png in the first output directory)")
 a = ap.parse_args()
+a.out = a.outs[0]
 
-snaps = [cellsio.load(f) for f in cellsio.snapshots(a.out)]
-if not snaps:
-    raise SystemExit(f"plot_hold: no snapshots in {a.out}")
-if a.times:
-    wanted = [float(t) for t in a.times.split(",")]
-    snaps = [min(snaps, key=lambda s: abs(s[0] - t)) for t in wanted]
+
+def snapshots(out):
+    found = [cellsio.load(f) for f in cellsio.snapshots(out)]
+    if not found:
+        raise SystemExit(f"plot_hold: no snapshots in {out}")
+    return found
+
+
+wanted = [float(t) for t in a.times.split(",")] if a.times else []
+if len(a.outs) > 1:  # one snapshot of each run, at the first time asked (default: the last)
+    snaps, names = [], []
+    for out in a.outs:
+        found = snapshots(out)
+        snaps.append(min(found, key=lambda s: abs(s[0] - wanted[0])) if wanted else found[-1])
+        names.append(os.path.basename(os.path.normpath(out)))
 else:
-    snaps = [snaps[i] for i in np.unique(np.linspace(0, len(snaps) - 1, min(6, len(snaps))).round().astype(int))]
+    snaps = snapshots(a.out)
+    if wanted:
+        snaps = [min(snaps, key=lambda s: abs(s[0] - t)) for t in wanted]
+    else:
+        snaps = [snaps[i] for i in np.unique(np.linspace(0, len(snaps) - 1, min(6, len(snaps))).round().astype(int))]
+    names = None
 rows = list(csv.DictReader(open(os.path.join(a.out, "series.csv"))))
 col = lambda name: np.array([float(r[name]) for r in rows]) if name in rows[0] else None  # noqa: E731
 t = col("time_s")
@@ -76,7 +93,7 @@ for k, (time, c) in enumerate(snaps):
     top.tricontourf(x, y, np.clip(c["soil"], 0, 1), levels=np.linspace(-1e-6, 1 + 1e-6, 11), cmap=CARGO)
     top.tricontour(x, y, c["soil"], levels=[0.5], colors="k", linewidths=0.6)
     angle = f", {np.degrees(np.interp(time, t, col('hull_roll_0'))):.0f} deg" if hull else ""
-    top.set_title(f"t = {time:.1f} s{angle}", fontsize=8)
+    top.set_title(f"{names[k]}, t = {time:.1f} s" if names else f"t = {time:.1f} s{angle}", fontsize=8)
     if strain in c:
         s = np.where(c["soil"] > 0.5, c[strain], np.nan)
         ok = np.isfinite(s)
@@ -96,7 +113,10 @@ axes[0, 0].set_ylabel("cargo fraction", fontsize=8)
 axes[1, 0].set_ylabel("plastic strain" if strain == "plastic_strain" else f"strain norm (0-{strain_max:.2g})",
                      fontsize=8)
 fig.tight_layout()
-fig.savefig(os.path.join(a.out, "hold.png"), dpi=110)
+fig.savefig(a.png or os.path.join(a.out, "hold.png"), dpi=110)
+if names:
+    print(f"plots: {a.png or os.path.join(a.out, 'hold.png')}")
+    raise SystemExit(0)
 
 panels = [("roll_angle_deg", "roll angle [deg]", 1), ("normal_force_hopper_right_N", "right hopper force [kN/m]", 1e-3),
           ("heeling_moment_Nm", "heeling moment [kN m/m]", 1e-3), ("soil_cog_x_m", "cargo centre x [m]", 1)]

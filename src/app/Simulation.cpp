@@ -464,6 +464,8 @@ PetscErrorCode Simulation::setUpSolver() {
   PetscOptionsEnd();
   PetscCheck(stall >= 0, comm_, PETSC_ERR_ARG_OUTOFRANGE,
              "-holdfast_stall_iterations must not be negative, got %" PetscInt_FMT, stall);
+  PetscCheck(linearStall_ >= 0, comm_, PETSC_ERR_ARG_OUTOFRANGE,
+             "-holdfast_linear_stall_iterations must not be negative, got %" PetscInt_FMT, linearStall_);
   PetscCall(chooseFollowers(driver == 0));
   PetscCall(TSCreate(comm_, &ts_));
   PetscCall(TSSetDM(ts_, mesh_.dm));
@@ -536,7 +538,7 @@ PetscErrorCode Simulation::setUpSolver() {
   }
   PetscCheck(reuseIts == 0 || (driver == 0 && !opt_.ida), comm_, PETSC_ERR_SUP,
              "-holdfast_pc_reuse_its: for the monolithic driver with PETSc TS");
-  if (driver == 0) { // AddLinearStallTest refuses a negative window
+  if (driver == 0) {
     SNES snes;
     KSP ksp;
     PetscCall(TSGetSNES(ts_, &snes));

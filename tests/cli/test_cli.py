@@ -120,6 +120,8 @@ bad = [
                                          "0.5"], r"-snes_linesearch_l2refine_share must lie in \[0, 0.5\)"),
     ("a negative stall window", ["-holdfast_stall_iterations", "-1"],
      r"-holdfast_stall_iterations must not be negative"),
+    ("a negative linear stall window", ["-holdfast_linear_stall_iterations", "-1", "-holdfast_driver", "simple"],
+     r"-holdfast_linear_stall_iterations must not be negative"),
     ("a negative count of kept preconditioner solves", ["-holdfast_pc_reuse_its", "-1"],
      r"-holdfast_pc_reuse_its must not be negative"),
     ("kept factors under a direct solve", ["-holdfast_pc_reuse_its", "5", "-ksp_type", "preonly"],
