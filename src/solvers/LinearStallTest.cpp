@@ -1,5 +1,5 @@
 #include "holdfast/LinearStallTest.hpp"
-#include <vector>
+#include "holdfast/StallWindow.hpp"
 
 namespace holdfast {
 namespace {
@@ -8,22 +8,17 @@ struct Stall {
   PetscErrorCode (*test)(KSP, PetscInt, PetscReal, KSPConvergedReason *, void *);
   void *context;
   PetscErrorCode (*destroy)(void *);
-  PetscInt window;
-  std::vector<PetscReal> norms; // this solve's residual norm at each iteration so far
+  StallWindow window;
 };
 
 PetscErrorCode Converged(KSP ksp, PetscInt it, PetscReal rnorm, KSPConvergedReason *reason, void *ctx) {
   auto *s = static_cast<Stall *>(ctx);
   PetscCall(s->test(ksp, it, rnorm, reason, s->context));
-  // By iteration number: restarted GMRES tests the same iteration at the end of a cycle and the start of
-  // the next.
-  s->norms.resize((size_t)it + 1);
-  s->norms[it] = rnorm;
-  if (*reason != KSP_CONVERGED_ITERATING || it < s->window) return 0;
-  const PetscReal before = s->norms[it - s->window];
-  if (rnorm > 0.5 * before) {
+  s->window.record(it, rnorm);
+  if (*reason != KSP_CONVERGED_ITERATING) return 0;
+  if (const PetscReal before = s->window.stalledSince(it)) {
     PetscCall(PetscInfo(ksp, "Stalled: residual norm %g not half of %g, %" PetscInt_FMT " iterations ago\n",
-                        (double)rnorm, (double)before, s->window));
+                        (double)rnorm, (double)before, s->window.window()));
     *reason = KSP_DIVERGED_ITS;
   }
   return 0;
@@ -42,7 +37,7 @@ PetscErrorCode AddLinearStallTest(KSP ksp, PetscInt window) {
   PetscCheck(window >= 0, PetscObjectComm((PetscObject)ksp), PETSC_ERR_ARG_OUTOFRANGE,
              "-holdfast_linear_stall_iterations must not be negative, got %" PetscInt_FMT, window);
   if (window == 0) return 0;
-  auto *s = new Stall{nullptr, nullptr, nullptr, window, {}};
+  auto *s = new Stall{nullptr, nullptr, nullptr, StallWindow(window)};
   PetscCall(KSPGetAndClearConvergenceTest(ksp, &s->test, &s->context, &s->destroy));
   PetscCall(KSPSetConvergenceTest(ksp, Converged, s, Destroy));
   return 0;
