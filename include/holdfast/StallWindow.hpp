@@ -19,12 +19,18 @@ public:
     norms_[it] = norm;
   }
   PetscReal first() const { return norms_.front(); }
-  // After record(it, norm): the norm `window` iterations before it, if the window is set, has passed, and
-  // norm is not half of that one (else 0).
-  PetscReal stalledSince(PetscInt it) const {
+  // After record(it, norm): is norm not half of the norm `window` iterations before (once the window is set
+  // and has passed)? PetscInfo on the solver says so.
+  PetscErrorCode stalled(PetscObject solver, PetscInt it, bool *yes) const {
+    *yes = false;
     if (window_ <= 0 || it < window_) return 0;
     const PetscReal before = norms_[it - window_];
-    return norms_[it] > 0.5 * before ? before : 0;
+    if (norms_[it] <= 0.5 * before) return 0;
+    *yes = true;
+    PetscCall(PetscInfo(solver,
+                        "Stalled: residual norm %g not half of %g, %" PetscInt_FMT " iterations ago\n",
+                        (double)norms_[it], (double)before, window_));
+    return 0;
   }
 
 private:

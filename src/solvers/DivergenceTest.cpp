@@ -1,6 +1,7 @@
 #include "holdfast/DivergenceTest.hpp"
 // The test in place is read from the SNES itself: 3.18 has no SNESGetConvergenceTest.
 #include "holdfast/StallWindow.hpp"
+#include "holdfast/WrappedTest.hpp"
 #include <petsc/private/snesimpl.h>
 
 namespace holdfast {
@@ -28,18 +29,9 @@ PetscErrorCode Converged(SNES snes, PetscInt it, PetscReal xnorm, PetscReal ynor
     *reason = SNES_DIVERGED_DTOL;
     return 0;
   }
-  if (const PetscReal before = w->stall.stalledSince(it)) {
-    PetscCall(PetscInfo(snes, "Stalled: function norm %g not half of %g, %" PetscInt_FMT " iterations ago\n",
-                        (double)fnorm, (double)before, w->stall.window()));
-    *reason = SNES_DIVERGED_LOCAL_MIN;
-  }
-  return 0;
-}
-
-PetscErrorCode Destroy(void *ctx) {
-  auto *w = static_cast<Wrapped *>(ctx);
-  if (w->destroy) PetscCall(w->destroy(w->context));
-  delete w;
+  bool stalled;
+  PetscCall(w->stall.stalled((PetscObject)snes, it, &stalled));
+  if (stalled) *reason = SNES_DIVERGED_LOCAL_MIN;
   return 0;
 }
 
@@ -58,7 +50,7 @@ PetscErrorCode AddDivergenceTest(SNES snes, PetscInt stallIterations) {
                         StallWindow(stallIterations)};
   // Handing the wrapped test's context over: SNESSetConvergenceTest would destroy it otherwise.
   snes->ops->convergeddestroy = NULL;
-  PetscCall(SNESSetConvergenceTest(snes, Converged, w, Destroy));
+  PetscCall(SNESSetConvergenceTest(snes, Converged, w, DestroyWrapped<Wrapped>));
   return 0;
 }
 

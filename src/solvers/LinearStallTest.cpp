@@ -1,5 +1,6 @@
 #include "holdfast/LinearStallTest.hpp"
 #include "holdfast/StallWindow.hpp"
+#include "holdfast/WrappedTest.hpp"
 
 namespace holdfast {
 namespace {
@@ -16,18 +17,9 @@ PetscErrorCode Converged(KSP ksp, PetscInt it, PetscReal rnorm, KSPConvergedReas
   PetscCall(s->test(ksp, it, rnorm, reason, s->context));
   s->window.record(it, rnorm);
   if (*reason != KSP_CONVERGED_ITERATING) return 0;
-  if (const PetscReal before = s->window.stalledSince(it)) {
-    PetscCall(PetscInfo(ksp, "Stalled: residual norm %g not half of %g, %" PetscInt_FMT " iterations ago\n",
-                        (double)rnorm, (double)before, s->window.window()));
-    *reason = KSP_DIVERGED_ITS;
-  }
-  return 0;
-}
-
-PetscErrorCode Destroy(void *ctx) {
-  auto *s = static_cast<Stall *>(ctx);
-  if (s->destroy) PetscCall(s->destroy(s->context));
-  delete s;
+  bool stalled;
+  PetscCall(s->window.stalled((PetscObject)ksp, it, &stalled));
+  if (stalled) *reason = KSP_DIVERGED_ITS;
   return 0;
 }
 
@@ -39,7 +31,7 @@ PetscErrorCode AddLinearStallTest(KSP ksp, PetscInt window) {
   if (window == 0) return 0;
   auto *s = new Stall{nullptr, nullptr, nullptr, StallWindow(window)};
   PetscCall(KSPGetAndClearConvergenceTest(ksp, &s->test, &s->context, &s->destroy));
-  PetscCall(KSPSetConvergenceTest(ksp, Converged, s, Destroy));
+  PetscCall(KSPSetConvergenceTest(ksp, Converged, s, DestroyWrapped<Stall>));
   return 0;
 }
 
