@@ -6,7 +6,9 @@ sea), and from series.csv the roll angle, the normal force on the right hopper, 
 cargo about the roll axis (a prescribed roll's runs) and its centre of gravity over time
 (hold_forces.png). With several output directories, one snapshot of each at the first of --times, side by
 side (hold.png in the first directory, or --png).
-usage: plot_hold.py OUTPUT_DIR [OUTPUT_DIR ...] [--times 1,8,15,...] [--png FILE]"""
+With --strain norm the bottom row is the Euler-Almansi strain norm on a log scale, with the line where the
+displacement's u_1 changes sign (the thesis reads its slip plane off that norm, ch. 6 digest 2.3).
+usage: plot_hold.py OUTPUT_DIR [OUTPUT_DIR ...] [--times 1,8,15,...] [--strain plastic|norm] [--png FILE]"""
 import argparse
 import csv
 import os
@@ -17,6 +19,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.colors import LinearSegmentedColormap  # noqa: E402
+import matplotlib.tri as tri  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "lib"))
@@ -32,6 +35,9 @@ ap = argparse.ArgumentParser()
 ap.add_argument("outs", nargs="+", metavar="out")
 ap.add_argument("--times", default="", help="snapshot times to show [s], default: six spread over the run")
 ap.add_argument("--png", help="the snapshots' picture (default: hold.png in the first output directory)")
+ap.add_argument("--strain", choices=["plastic", "norm"],
+                help="the bottom row: the accumulated plastic strain (the default where the run has it) or the "
+                     "strain norm, log10, with the line u_1 = 0")
 a = ap.parse_args()
 a.out = a.outs[0]
 
@@ -79,7 +85,8 @@ fig, axes = plt.subplots(2, n, figsize=(2.6 * n, 3.4), squeeze=False)
 # the cargo slid), each snapshot on its own scale, 0 to its 99th percentile in the cargo, since it grows
 # through the run; else the strain norm on a common scale, the 99th percentile of all, at most 2 (past 0.5
 # the cargo has failed, thesis 6.3.2; single cells at the interface reach 1e4).
-strain = "plastic_strain" if "plastic_strain" in snaps[0][1] else "strain_norm"
+strain = "plastic_strain" if "plastic_strain" in snaps[0][1] and a.strain != "norm" else "strain_norm"
+logarithmic = a.strain == "norm"  # the norm of a cargo slid by metres spans 1e-3 to 1e9
 
 
 def scale(c):
@@ -95,11 +102,20 @@ for k, (time, c) in enumerate(snaps):
     angle = f", {np.degrees(np.interp(time, t, col('hull_roll_0'))):.0f} deg" if hull else ""
     top.set_title(f"{names[k]}, t = {time:.1f} s" if names else f"t = {time:.1f} s{angle}", fontsize=8)
     if strain in c:
-        s = np.where(c["soil"] > 0.5, c[strain], np.nan)
-        ok = np.isfinite(s)
+        # the cargo's cells' triangles only: a triangulation of the cargo's centres alone fills its concave
+        # parts (the surface run up a wall) across the air
+        cargo = tri.Triangulation(x, y)
+        cargo.set_mask(np.any(c["soil"][cargo.triangles] <= 0.5, axis=1))
+        s = np.nan_to_num(c[strain], nan=0.0)
         top_of_scale = scale(c) if strain == "plastic_strain" else strain_max
-        bottom.tricontourf(x[ok], y[ok], s[ok], levels=np.linspace(0, top_of_scale, 11), cmap="viridis",
-                           extend="max")
+        if logarithmic:
+            bottom.tricontourf(cargo, np.log10(np.maximum(s, 1e-3)), levels=np.linspace(-3, 3, 13), cmap="viridis",
+                               extend="max")
+            u1 = c["displacement_x"]
+            if u1[c["soil"] > 0.5].min() < 0 < u1[c["soil"] > 0.5].max():
+                bottom.tricontour(cargo, u1, levels=[0], colors="r", linewidths=0.8)
+        else:
+            bottom.tricontourf(cargo, s, levels=np.linspace(0, top_of_scale, 11), cmap="viridis", extend="max")
         if strain == "plastic_strain":
             bottom.set_title(f"0-{top_of_scale:.2g}", fontsize=7)
         bottom.tricontour(x, y, c["soil"], levels=[0.5], colors="w", linewidths=0.6)
@@ -110,7 +126,8 @@ for k, (time, c) in enumerate(snaps):
         ax.set_xticks([])
         ax.set_yticks([])
 axes[0, 0].set_ylabel("cargo fraction", fontsize=8)
-axes[1, 0].set_ylabel("plastic strain" if strain == "plastic_strain" else f"strain norm (0-{strain_max:.2g})",
+axes[1, 0].set_ylabel("plastic strain" if strain == "plastic_strain" else
+                     "log10 strain norm\n(u1 = 0 red)" if logarithmic else f"strain norm (0-{strain_max:.2g})",
                      fontsize=8)
 fig.tight_layout()
 fig.savefig(a.png or os.path.join(a.out, "hold.png"), dpi=110)
@@ -131,4 +148,4 @@ for ax, (name, label, scale) in zip(axes[:, 0], panels):
 axes[-1, 0].set_xlabel("t [s]")
 fig.tight_layout()
 fig.savefig(os.path.join(a.out, "hold_forces.png"), dpi=110)
-print(f"plots: {a.out}/hold.png, {a.out}/hold_forces.png")
+print(f"plots: {a.png or os.path.join(a.out, 'hold.png')}, {a.out}/hold_forces.png")

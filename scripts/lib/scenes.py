@@ -15,13 +15,25 @@ def without_direct_solver(scene, path):
     return path
 
 
-def hold_mesh(out, h, make=True):
-    """The path of cases/rolling-hold's hold meshed at cell size h [m] in the directory out; gmsh makes it
-    when make is set and it is missing."""
-    msh = os.path.join(out, f"hold-h{h:.4g}.msh")
+def hold_mesh_arguments(ap, h):
+    """Adds --h (default h), --fine and --grow, the options of cases/rolling-hold's hold.geo, to ap."""
+    ap.add_argument("--h", type=float, default=h, help="cell size of hold.geo [m]")
+    ap.add_argument("--fine", type=float,
+                    help="height up to which the rows are h high [m] (hold.geo's fine; default: the side walls' top)")
+    ap.add_argument("--grow", type=float, help="ratio of each row above --fine to the one below (hold.geo's, 1.2)")
+
+
+def hold_mesh(out, a, make=True):
+    """The path of cases/rolling-hold's hold meshed with a's --h, --fine and --grow (hold_mesh_arguments) in
+    the directory out; gmsh makes it when make is set and it is missing."""
+    name, numbers = f"hold-h{a.h:.4g}", ["-setnumber", "h", str(a.h)]
+    for key in ("fine", "grow"):
+        if getattr(a, key) is not None:
+            name += f"-{key}{getattr(a, key):.4g}"
+            numbers += ["-setnumber", key, str(getattr(a, key))]
+    msh = os.path.join(out, name + ".msh")
     if make and not os.path.exists(msh):
         geo = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "cases",
                            "rolling-hold", "hold.geo")
-        subprocess.run(["gmsh", "-v", "1", "-2", "-format", "msh41", "-setnumber", "h", str(h), "-o", msh, geo],
-                       check=True)
+        subprocess.run(["gmsh", "-v", "1", "-2", "-format", "msh41"] + numbers + ["-o", msh, geo], check=True)
     return msh

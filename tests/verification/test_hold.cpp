@@ -28,15 +28,17 @@ namespace {
 
 const std::string kOut = "out/test_hold";
 
-// The hold's mesh at cell size h, made by rank 0 (gmsh from cases/rolling-hold/hold.geo).
-std::string HoldMesh(double h) {
-  const std::string msh = kOut + "/hold-" + std::to_string((int)std::lround(32.26 / h)) + ".msh";
+// The hold's mesh at cell size h, made by rank 0 (gmsh from cases/rolling-hold/hold.geo); with fine > 0,
+// graded above that height [m].
+std::string HoldMesh(double h, double fine = 0) {
+  const std::string graded = fine > 0 ? "-fine" + std::to_string(fine) : "",
+                    msh = kOut + "/hold-" + std::to_string((int)std::lround(32.26 / h)) + graded + ".msh";
   int rank, status = 0;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
   if (!rank) {
     const std::string cmd = "mkdir -p " + kOut + " && gmsh -v 1 -2 -format msh41 -setnumber h " +
-                            std::to_string(h) + " -o " + msh +
-                            " " HOLDFAST_SOURCE_DIR "/cases/rolling-hold/hold.geo";
+                            std::to_string(h) + (fine > 0 ? " -setnumber fine " + std::to_string(fine) : "") +
+                            " -o " + msh + " " HOLDFAST_SOURCE_DIR "/cases/rolling-hold/hold.geo";
     status = std::system(cmd.c_str());
   }
   MPI_Bcast(&status, 1, MPI_INT, 0, PETSC_COMM_WORLD);
@@ -46,13 +48,16 @@ std::string HoldMesh(double h) {
 
 } // namespace
 
-TEST(Hold, FlatCargoStaysAtRestWithItsWeightOnTheBottom) {
+namespace {
+
+// The flat cargo at rest on the mesh msh for 2 s: its speed, the bottom pressure, the hoppers' forces and
+// the heeling moment, its volume.
+void ExpectFlatCargoAtRest(const std::string &msh) {
   const double rho = 2050, rhoAir = 1.2, g = 9.81, h = 4.977, H = 13.71;
   auto sim =
       test::Scene("-options_file " HOLDFAST_SOURCE_DIR "/cases/rolling-hold/hold.opts -dm_plex_filename " +
-                  HoldMesh(32.26 / 68) +
-                  " -frame_roll_amplitude 0 -holdfast_dt 0.05 -holdfast_time_end 2 -holdfast_output " + kOut +
-                  " -holdfast_output_interval 0");
+                  msh + " -frame_roll_amplitude 0 -holdfast_dt 0.05 -holdfast_time_end 2 -holdfast_output " +
+                  kOut + " -holdfast_output_interval 0");
   Mesh &mesh = sim->mesh();
   Assembler &as = sim->assembler();
   const int iv = test::FieldOffset(*sim, "velocity"), ip = test::FieldOffset(*sim, "pressure"),
@@ -96,6 +101,18 @@ TEST(Hold, FlatCargoStaysAtRestWithItsWeightOnTheBottom) {
   EXPECT_LT(global[1] / global[2], 1e-2);
   EXPECT_LT(std::fabs(v1 - v0) / v0, 1e-8);
   EXPECT_EQ(series.rows.back()[series.column("step")], 40);
+}
+
+} // namespace
+
+TEST(Hold, FlatCargoStaysAtRestWithItsWeightOnTheBottom) {
+  ExpectFlatCargoAtRest(HoldMesh(32.26 / 68));
+}
+
+// The same on a mesh graded above 6 m, as the thesis' coarsens above the cargo: its rows stay horizontal,
+// so the state at rest stays a discrete equilibrium.
+TEST(Hold, FlatCargoStaysAtRestOnTheGradedMesh) {
+  ExpectFlatCargoAtRest(HoldMesh(32.26 / 68, 6));
 }
 
 TEST(Hold, SlidingCargoConvergesAtTheFullStep) {
