@@ -56,8 +56,13 @@ If (graded > 1e-9 * h)
   Line(11) = {9, 4};
   Line(12) = {7, 10};
   Line(13) = {10, 9};
-  n = grow > 1 ? Ceil(Log(1 + graded * (grow - 1) / (rowH * grow)) / Log(grow)) : Ceil(graded / rowH);
-  top = grow > 1 ? graded * grow^(n - 1) * (grow - 1) / (grow^n - 1) : graded / n; // the last row's height
+  If (grow > 1) // (gmsh evaluates both sides of a ?:)
+    n = Ceil(Log(1 + graded * (grow - 1) / (rowH * grow)) / Log(grow));
+    top = graded * grow^(n - 1) * (grow - 1) / (grow^n - 1); // the last row's height
+  Else
+    n = Ceil(graded / rowH - 1e-9);
+    top = graded / n;
+  EndIf
   Curve Loop(2) = {9, 3, -13, 7}; Plane Surface(2) = {2};
   Curve Loop(4) = {13, 11, -10, 12}; Plane Surface(4) = {4};
   Transfinite Curve{13} = nx + 1;
