@@ -8,7 +8,7 @@
 // Rows are about h high up to the height fine [m] (raised to the top of a row of the uniform mesh, so that
 // the rows below it are the same); above it, in the side block, each row is grow times the one below, and
 // the topside block's rows are as high as the last (2 h at least). The thesis' mesh likewise
-// coarsens towards the top (194 252 cells at L/1075 where the cargo is, against 413 000 for a uniform one).
+// coarsens towards the top (194 252 cells at L/1075 where the cargo is, against 412 800 for a uniform one).
 // The defaults, fine at the top of the side walls, give rows of h there and 2 h in the topside block.
 // E.g. gmsh -2 -setnumber h 0.12 hold.geo (L/270; the default h is L/68);
 //      gmsh -2 -setnumber h 0.12 -setnumber fine 7 hold.geo (fine to 7 m, rows growing by 1.2 above).
