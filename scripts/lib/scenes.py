@@ -35,5 +35,8 @@ def hold_mesh(out, a, make=True):
     if make and not os.path.exists(msh):
         geo = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "cases",
                            "rolling-hold", "hold.geo")
-        subprocess.run(["gmsh", "-v", "1", "-2", "-format", "msh41"] + numbers + ["-o", msh, geo], check=True)
+        # into a temporary file, renamed on success: gmsh writes its output even where the .geo stops it
+        tmp = msh + ".tmp.msh"
+        subprocess.run(["gmsh", "-v", "1", "-2", "-format", "msh41"] + numbers + ["-o", tmp, geo], check=True)
+        os.replace(tmp, msh)
     return msh
