@@ -46,10 +46,6 @@ std::string HoldMesh(double h, double fine = 0) {
   return msh;
 }
 
-} // namespace
-
-namespace {
-
 // The flat cargo at rest on the mesh msh for 2 s: its speed, the bottom pressure, the hoppers' forces and
 // the heeling moment, its volume.
 void ExpectFlatCargoAtRest(const std::string &msh) {
